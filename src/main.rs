@@ -1,0 +1,3 @@
+//! The `ecodrive` command-line tool.
+
+fn main() {}

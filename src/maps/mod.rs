@@ -1,0 +1,1 @@
+//! maps (under construction).
