@@ -1,1 +1,173 @@
-//! baseline (under construction).
+//! Energy of a speed trace driven by the car itself (SPEC §7): the
+//! lead-vehicle baseline with the fixed 1:1 split, and the instantaneous
+//! optimal split on the same trace.
+//!
+//! Per step k (explicit Euler, as the plant): `a_k = (v_{k+1} − v_k)/dt`,
+//! required net wheel force `F = m·a_k + F_g + F_r + F_a` at `v_k`, total
+//! motor torque `F/n` split by the chosen rule, electric power on the plant
+//! maps, battery current by the Rint model at the current SOC.
+
+use crate::models::{Plant, Split};
+use serde::Serialize;
+
+/// Which torque split drives the trace.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SplitRule {
+    /// Fixed 1:1 with overflow to the other motor.
+    Rule,
+    /// Per-step optimal split on the plant maps (same-sign torques).
+    OptimalSplit,
+}
+
+/// Energy totals of one trace.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EnergyResult {
+    /// Net battery terminal energy ∫P_bat dt, kWh (positive = drawn).
+    pub kwh: f64,
+    /// Net battery energy per distance, Wh/km.
+    pub wh_per_km: f64,
+    /// SOC at the end, fraction.
+    pub final_soc: f64,
+    /// Share of the wheel braking energy returned to the battery, -.
+    pub regen_share: f64,
+    /// Energy drawn while motoring ∫max(P_bat,0) dt, kWh.
+    pub kwh_drawn: f64,
+    /// Energy returned by regeneration ∫max(−P_bat,0) dt, kWh.
+    pub kwh_regen: f64,
+    /// Wheel braking energy ∫max(−F·v, 0) dt, kWh.
+    pub kwh_braking: f64,
+    /// Steps whose demand exceeded the motors or brake (unmet force).
+    pub unmet_steps: usize,
+}
+
+/// One step of a trace evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TraceStep {
+    /// Time at the start of the step, s.
+    pub t_s: f64,
+    /// Speed at the start of the step, m/s.
+    pub v_mps: f64,
+    /// Acceleration over the step, m/s².
+    pub a_mps2: f64,
+    /// Required net wheel force, N.
+    pub force_n: f64,
+    /// The split applied.
+    pub split: Split,
+    /// Battery terminal power, W.
+    pub p_bat_w: f64,
+    /// SOC at the start of the step.
+    pub soc: f64,
+}
+
+/// Evaluate a speed trace (evenly spaced at `dt_s`; grade 0 unless
+/// `grade_rad` gives one value per step) from `soc0`.
+pub fn evaluate_trace(
+    plant: &Plant,
+    speed_mps: &[f64],
+    dt_s: f64,
+    grade_rad: Option<&[f64]>,
+    soc0: f64,
+    rule: SplitRule,
+) -> (EnergyResult, Vec<TraceStep>) {
+    let mut soc = soc0;
+    let (mut e_net, mut e_drawn, mut e_regen, mut e_brake, mut dist) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let mut unmet = 0usize;
+    let mut steps = Vec::with_capacity(speed_mps.len());
+    let dtr = &plant.drivetrain;
+    for k in 0..speed_mps.len().saturating_sub(1) {
+        let v = speed_mps[k];
+        let a = (speed_mps[k + 1] - v) / dt_s;
+        let g = grade_rad.and_then(|g| g.get(k).copied()).unwrap_or(0.0);
+        let force = plant.vehicle.required_force_n(v, a, g);
+        let split = match rule {
+            SplitRule::Rule => dtr.rule_split(v, force),
+            SplitRule::OptimalSplit => dtr.optimal_split(v, force),
+        };
+        if split.unmet_n.abs() > 1e-6 {
+            unmet += 1;
+        }
+        let w = dtr.omega(v);
+        let p = dtr.traction_power_w(w, split.t_front_nm, split.t_rear_nm)
+            + plant.battery.params.aux_power_w;
+        steps.push(TraceStep {
+            t_s: k as f64 * dt_s,
+            v_mps: v,
+            a_mps2: a,
+            force_n: force,
+            split,
+            p_bat_w: p,
+            soc,
+        });
+        let (soc_next, _) = plant.battery.step(soc, p, dt_s).unwrap_or((soc, 0.0));
+        soc = soc_next;
+        e_net += p * dt_s;
+        e_drawn += p.max(0.0) * dt_s;
+        e_regen += (-p).max(0.0) * dt_s;
+        e_brake += (-force * v).max(0.0) * dt_s;
+        dist += v * dt_s;
+    }
+    let j_per_kwh = 3.6e6;
+    (
+        EnergyResult {
+            kwh: e_net / j_per_kwh,
+            wh_per_km: if dist > 0.0 {
+                (e_net / 3600.0) / (dist / 1000.0)
+            } else {
+                0.0
+            },
+            final_soc: soc,
+            regen_share: if e_brake > 0.0 {
+                e_regen / e_brake
+            } else {
+                0.0
+            },
+            kwh_drawn: e_drawn / j_per_kwh,
+            kwh_regen: e_regen / j_per_kwh,
+            kwh_braking: e_brake / j_per_kwh,
+            unmet_steps: unmet,
+        },
+        steps,
+    )
+}
+
+/// Both baselines of one trace, as `ecodrive baseline --json` prints them.
+#[derive(Debug, Clone, Serialize)]
+pub struct BaselineReport {
+    /// Cycle or trace name.
+    pub cycle: String,
+    /// Distance, km.
+    pub distance_km: f64,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// The 1:1 rule.
+    pub rule: EnergyResult,
+    /// The instantaneous optimal split.
+    pub optimal_split: EnergyResult,
+    /// Saving of the optimal split over the rule, % of the rule's net energy.
+    pub optimal_split_saving_pct: f64,
+}
+
+/// Evaluate a trace with both rules.
+pub fn baseline_report(
+    plant: &Plant,
+    name: &str,
+    speed_mps: &[f64],
+    dt_s: f64,
+    soc0: f64,
+) -> BaselineReport {
+    let (rule, _) = evaluate_trace(plant, speed_mps, dt_s, None, soc0, SplitRule::Rule);
+    let (opt, _) = evaluate_trace(plant, speed_mps, dt_s, None, soc0, SplitRule::OptimalSplit);
+    let dist: f64 = speed_mps[..speed_mps.len().saturating_sub(1)]
+        .iter()
+        .sum::<f64>()
+        * dt_s;
+    BaselineReport {
+        cycle: name.into(),
+        distance_km: dist / 1000.0,
+        duration_s: dt_s * (speed_mps.len().saturating_sub(1)) as f64,
+        optimal_split_saving_pct: 100.0 * (rule.kwh - opt.kwh) / rule.kwh.abs().max(1e-12),
+        rule,
+        optimal_split: opt,
+    }
+}

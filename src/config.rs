@@ -1,1 +1,669 @@
-//! config (under construction).
+//! Vehicle presets and every default of ecodrive, in one place.
+//!
+//! A preset is a TOML file ([`VehicleConfig`]); the default preset
+//! (`data/vehicles/default.toml`, SPEC §9) is embedded in the binary and any
+//! field may be overridden by a user file (`--vehicle FILE`): missing fields
+//! take their defaults, unknown fields are rejected. All defaults live in
+//! the `impl Default` of each struct; serde's `#[serde(default)]` reads them
+//! from there, so TOML, JSON and Rust literals agree.
+
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The default preset, as shipped (`data/vehicles/default.toml`).
+pub const DEFAULT_PRESET_TOML: &str = include_str!("../data/vehicles/default.toml");
+
+/// Current preset schema version.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// Error in a vehicle/controller configuration.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ConfigError {
+    /// The file could not be read.
+    #[error("cannot read vehicle preset {path}: {source}")]
+    Io {
+        /// File path.
+        path: PathBuf,
+        /// Underlying I/O error.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML for a preset (syntax, type, unknown field).
+    #[error("invalid vehicle preset {path}: {message}")]
+    Parse {
+        /// File path (or `<built-in>`).
+        path: PathBuf,
+        /// Parser message, which names the line and the field.
+        message: String,
+    },
+    /// A field has a value outside its domain.
+    #[error("invalid vehicle preset {path}: field `{field}` = {value}: expected {expected}")]
+    Invalid {
+        /// File path (or `<built-in>`).
+        path: PathBuf,
+        /// Dotted field name, e.g. `vehicle.mass_kg`.
+        field: String,
+        /// The offending value, printed.
+        value: String,
+        /// What was expected.
+        expected: String,
+    },
+}
+
+/// Longitudinal vehicle parameters (SPEC §1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct VehicleParams {
+    /// Vehicle mass m, kg. Default 1780.
+    pub mass_kg: f64,
+    /// Gravitational acceleration g, m/s². Default 9.81.
+    pub gravity_mps2: f64,
+    /// Aerodynamic drag coefficient C_D, -. Default 0.306.
+    pub drag_coefficient: f64,
+    /// Air density ρ_a, kg/m³. Default 1.205.
+    pub air_density_kgpm3: f64,
+    /// Frontal area A, m². Default 2.2.
+    pub frontal_area_m2: f64,
+    /// Rolling resistance coefficient μ_r, -. Default 0.01.
+    pub rolling_resistance: f64,
+    /// Lumped drivetrain ratio n = final drive / tyre radius, 1/m
+    /// (ω = n·v, wheel force = n·T). Default 22.91.
+    pub ratio_per_m: f64,
+    /// Smoothing speed v_ε of the rolling resistance `tanh(v/v_ε)`, m/s.
+    /// Default 0.1.
+    pub v_eps_mps: f64,
+    /// Maximum motor speed ω_max, rad/s. Default 1400.
+    pub omega_max_radps: f64,
+    /// Maximum friction brake force F_b,max, N. Default 15000.
+    pub brake_force_max_n: f64,
+}
+
+impl Default for VehicleParams {
+    fn default() -> Self {
+        Self {
+            mass_kg: 1780.0,
+            gravity_mps2: 9.81,
+            drag_coefficient: 0.306,
+            air_density_kgpm3: 1.205,
+            frontal_area_m2: 2.2,
+            rolling_resistance: 0.01,
+            ratio_per_m: 22.91,
+            v_eps_mps: 0.1,
+            omega_max_radps: 1400.0,
+            brake_force_max_n: 15000.0,
+        }
+    }
+}
+
+impl VehicleParams {
+    /// Wind resistance coefficient k_w = C_D·ρ_a·A, kg/m (F_a = ½·k_w·v²).
+    pub fn k_w(&self) -> f64 {
+        self.drag_coefficient * self.air_density_kgpm3 * self.frontal_area_m2
+    }
+}
+
+/// Which motor map a motor uses, and how it is scaled to the vehicle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorSpec {
+    /// A built-in map name (`MC_AC75`, `MC_PM49`) or a path to a
+    /// `motor-map/1` JSON file (relative paths are relative to the preset).
+    pub map: String,
+    /// Torque-axis scale factor (torques, envelope and losses scale
+    /// together), -. Default 1.
+    #[serde(default = "one")]
+    pub torque_scale: f64,
+    /// Speed-axis scale factor (speeds scale, losses scale with speed so the
+    /// efficiency is preserved), -. Default 1.
+    #[serde(default = "one")]
+    pub speed_scale: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// Both motors of the dual-motor drivetrain.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MotorsConfig {
+    /// Front axle motor (the induction motor by default: MC_AC75 × 0.75).
+    pub front: MotorSpec,
+    /// Rear axle motor (the PMSM by default: MC_PM49 × 0.6).
+    pub rear: MotorSpec,
+}
+
+impl Default for MotorsConfig {
+    fn default() -> Self {
+        Self {
+            front: MotorSpec {
+                map: "MC_AC75".into(),
+                torque_scale: 0.75,
+                speed_scale: 1.0,
+            },
+            rear: MotorSpec {
+                map: "MC_PM49".into(),
+                torque_scale: 0.6,
+                speed_scale: 1.0,
+            },
+        }
+    }
+}
+
+/// Battery pack (SPEC §3): Rint model with a tabulated open-circuit voltage.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BatteryParams {
+    /// Capacity C_bat, A·h. Default 150.
+    pub capacity_ah: f64,
+    /// Internal resistance R_b, Ω. Default 0.228.
+    pub resistance_ohm: f64,
+    /// SOC breakpoints of the OCV table, fraction, strictly increasing,
+    /// covering [0, 1].
+    pub ocv_soc: Vec<f64>,
+    /// Pack open-circuit voltage at each breakpoint, V, non-decreasing.
+    /// Default: a 96-series NMC/graphite pack, 384 V at SOC 0.8 (see
+    /// `docs/BATTERY.md`).
+    pub ocv_v: Vec<f64>,
+    /// Maximum discharge power at the terminals, W (positive). Default 140 kW.
+    pub power_discharge_max_w: f64,
+    /// Maximum charge power at the terminals, W (positive magnitude;
+    /// P_bat ≥ −this). Default 80 kW.
+    pub power_charge_max_w: f64,
+    /// Fraction of the Rint model's maximum deliverable power
+    /// U_oc²/(4·R_b) that the discharge limit may reach, so that the square
+    /// root stays well inside its domain, -. Default 0.8.
+    pub power_margin: f64,
+    /// Auxiliary load P_aux, W. Default 0.
+    pub aux_power_w: f64,
+}
+
+impl Default for BatteryParams {
+    fn default() -> Self {
+        // 96 cells in series of a representative NMC/graphite cell (3.30 V
+        // empty, 4.00 V at SOC 0.8, 4.18 V full); see docs/BATTERY.md.
+        Self {
+            capacity_ah: 150.0,
+            resistance_ohm: 0.228,
+            ocv_soc: vec![0.0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0],
+            ocv_v: vec![
+                316.8, 331.2, 340.8, 348.48, 353.28, 358.08, 363.84, 370.56, 377.28, 384.0, 391.68,
+                401.28,
+            ],
+            power_discharge_max_w: 140_000.0,
+            power_charge_max_w: 80_000.0,
+            power_margin: 0.8,
+            aux_power_w: 0.0,
+        }
+    }
+}
+
+/// How the controller's polynomial motor surrogates are fitted (SPEC §2, §11).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SurrogateSettings {
+    /// Total degree of the bivariate polynomial, -. Default 5 (the
+    /// reference's choice).
+    pub degree: u32,
+    /// Fit region upper speed, as a multiple of the reachable motor speed
+    /// n·v_max (the fit covers 0 ≤ ω ≤ this·n·v_max, capped at the map's
+    /// last grid speed), -. Default 1.1.
+    pub speed_margin: f64,
+    /// Samples of the fit along the speed axis, -. Default 60.
+    pub samples_speed: usize,
+    /// Samples of the fit along the torque axis (from −regen to +motoring
+    /// envelope at each speed), -. Default 61.
+    pub samples_torque: usize,
+}
+
+impl Default for SurrogateSettings {
+    fn default() -> Self {
+        Self {
+            degree: 5,
+            speed_margin: 1.1,
+            samples_speed: 60,
+            samples_torque: 61,
+        }
+    }
+}
+
+/// Controller limits, car-following rules, weights and horizon (SPEC §4, §6, §9).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ControllerSettings {
+    /// Prediction horizon, s. Default 15.
+    pub horizon_s: f64,
+    /// Step length dt, s. Default 0.1.
+    pub dt_s: f64,
+    /// Interval between MPC updates, s. Default 1.
+    pub update_interval_s: f64,
+    /// Acceleration lower bound a_min, m/s². Default −3.
+    pub a_min_mps2: f64,
+    /// Acceleration upper bound a_max, m/s². Default 3.
+    pub a_max_mps2: f64,
+    /// Speed limit v_max where the route gives none, m/s. Default 20.
+    pub v_max_mps: f64,
+    /// Torque change rate limit ΔT_max per motor, N·m/s. Default 150.
+    pub torque_rate_max_nmps: f64,
+    /// Comfort jerk limit j_max (reported), m/s³. Default 3.
+    pub jerk_max_mps3: f64,
+    /// Maximum following distance d_max, m. Default 80.
+    pub d_max_m: f64,
+    /// Minimum following distance d_min, m. Default 1.
+    pub d_min_m: f64,
+    /// Hard minimum bumper gap g_hard (SPEC §11), m. Default 0.5.
+    pub gap_hard_min_m: f64,
+    /// Terminal time headway h_head, s. Default 2.5.
+    pub h_head_s: f64,
+    /// Safety time headway h_min, s. Default 0.5.
+    pub h_min_s: f64,
+    /// Weights w1…w6 of the cost (SPEC §4).
+    pub weights: Weights,
+    /// Yellow counts as red for planning. Default true.
+    pub yellow_is_red: bool,
+}
+
+/// Cost weights (SPEC §4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Weights {
+    /// w1, on a² (s⁴/m²). Default 10^1.5.
+    pub w1: f64,
+    /// w2, on battery power (1/W). Default 1e-3.
+    pub w2: f64,
+    /// w3, on the terminal gap error (1/m²). Default 10.
+    pub w3: f64,
+    /// w4, on the terminal speed error (s²/m²). Default 100.
+    pub w4: f64,
+    /// w5, on the far-band slack s1² (1/m²). Default 1.
+    pub w5: f64,
+    /// w6, on the near-band slack s2² (1/m²). Default 1.
+    pub w6: f64,
+}
+
+impl Default for Weights {
+    fn default() -> Self {
+        Self {
+            w1: 10f64.powf(1.5),
+            w2: 1e-3,
+            w3: 10.0,
+            w4: 100.0,
+            w5: 1.0,
+            w6: 1.0,
+        }
+    }
+}
+
+impl Default for ControllerSettings {
+    fn default() -> Self {
+        Self {
+            horizon_s: 15.0,
+            dt_s: 0.1,
+            update_interval_s: 1.0,
+            a_min_mps2: -3.0,
+            a_max_mps2: 3.0,
+            v_max_mps: 20.0,
+            torque_rate_max_nmps: 150.0,
+            jerk_max_mps3: 3.0,
+            d_max_m: 80.0,
+            d_min_m: 1.0,
+            gap_hard_min_m: 0.5,
+            h_head_s: 2.5,
+            h_min_s: 0.5,
+            weights: Weights::default(),
+            yellow_is_red: true,
+        }
+    }
+}
+
+/// Simulation protocol (SPEC §7).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimulationSettings {
+    /// Initial bumper gap behind the lead, m. Default 40.
+    pub initial_gap_m: f64,
+    /// Initial state of charge, fraction. Default 0.8.
+    pub soc0: f64,
+    /// Plant integration step, s. Default 0.1.
+    pub plant_dt_s: f64,
+}
+
+impl Default for SimulationSettings {
+    fn default() -> Self {
+        Self {
+            initial_gap_m: 40.0,
+            soc0: 0.8,
+            plant_dt_s: 0.1,
+        }
+    }
+}
+
+/// A complete vehicle + controller preset.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct VehicleConfig {
+    /// Preset schema version (currently 1).
+    pub schema_version: u32,
+    /// Human-readable preset name.
+    pub name: String,
+    /// Longitudinal dynamics.
+    pub vehicle: VehicleParams,
+    /// The two motors.
+    pub motors: MotorsConfig,
+    /// The battery pack.
+    pub battery: BatteryParams,
+    /// Surrogate fitting.
+    pub surrogate: SurrogateSettings,
+    /// The MPC controller.
+    pub controller: ControllerSettings,
+    /// Simulation protocol.
+    pub simulation: SimulationSettings,
+    /// Directory that relative map paths are resolved against (not
+    /// serialized; set by [`VehicleConfig::from_file`]).
+    #[serde(skip)]
+    pub base_dir: Option<PathBuf>,
+}
+
+impl Default for VehicleConfig {
+    fn default() -> Self {
+        Self {
+            schema_version: SCHEMA_VERSION,
+            name: "default dual-motor BEV (SPEC §9)".into(),
+            vehicle: VehicleParams::default(),
+            motors: MotorsConfig::default(),
+            battery: BatteryParams::default(),
+            surrogate: SurrogateSettings::default(),
+            controller: ControllerSettings::default(),
+            simulation: SimulationSettings::default(),
+            base_dir: None,
+        }
+    }
+}
+
+impl VehicleConfig {
+    /// The built-in default preset (parsed from the embedded TOML).
+    pub fn builtin() -> Result<Self, ConfigError> {
+        Self::from_toml_str(DEFAULT_PRESET_TOML, Path::new("<built-in>"))
+    }
+
+    /// Read and validate a preset file.
+    pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let mut cfg = Self::from_toml_str(&text, path)?;
+        cfg.base_dir = path.parent().map(Path::to_path_buf);
+        Ok(cfg)
+    }
+
+    /// Parse and validate a preset from TOML text; `path` names it in errors.
+    pub fn from_toml_str(text: &str, path: &Path) -> Result<Self, ConfigError> {
+        let cfg: Self = toml::from_str(text).map_err(|e| ConfigError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        cfg.validate(path)?;
+        Ok(cfg)
+    }
+
+    /// Serialize to TOML (the format of preset files).
+    pub fn to_toml(&self) -> String {
+        // A struct of plain numbers, strings and vectors always serializes.
+        toml::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// Check every field's domain; the error names the field.
+    pub fn validate(&self, path: &Path) -> Result<(), ConfigError> {
+        let bad = |field: &str, value: f64, expected: &str| ConfigError::Invalid {
+            path: path.to_path_buf(),
+            field: field.into(),
+            value: format!("{value}"),
+            expected: expected.into(),
+        };
+        if self.schema_version != SCHEMA_VERSION {
+            return Err(bad(
+                "schema_version",
+                self.schema_version as f64,
+                "1 (the only version this ecodrive reads)",
+            ));
+        }
+        let v = &self.vehicle;
+        let positive = [
+            ("vehicle.mass_kg", v.mass_kg),
+            ("vehicle.gravity_mps2", v.gravity_mps2),
+            ("vehicle.drag_coefficient", v.drag_coefficient),
+            ("vehicle.air_density_kgpm3", v.air_density_kgpm3),
+            ("vehicle.frontal_area_m2", v.frontal_area_m2),
+            ("vehicle.ratio_per_m", v.ratio_per_m),
+            ("vehicle.v_eps_mps", v.v_eps_mps),
+            ("vehicle.omega_max_radps", v.omega_max_radps),
+            ("vehicle.brake_force_max_n", v.brake_force_max_n),
+            ("motors.front.torque_scale", self.motors.front.torque_scale),
+            ("motors.front.speed_scale", self.motors.front.speed_scale),
+            ("motors.rear.torque_scale", self.motors.rear.torque_scale),
+            ("motors.rear.speed_scale", self.motors.rear.speed_scale),
+            ("battery.capacity_ah", self.battery.capacity_ah),
+            ("battery.resistance_ohm", self.battery.resistance_ohm),
+            (
+                "battery.power_discharge_max_w",
+                self.battery.power_discharge_max_w,
+            ),
+            (
+                "battery.power_charge_max_w",
+                self.battery.power_charge_max_w,
+            ),
+            ("battery.power_margin", self.battery.power_margin),
+            ("surrogate.speed_margin", self.surrogate.speed_margin),
+            ("controller.horizon_s", self.controller.horizon_s),
+            ("controller.dt_s", self.controller.dt_s),
+            (
+                "controller.update_interval_s",
+                self.controller.update_interval_s,
+            ),
+            ("controller.a_max_mps2", self.controller.a_max_mps2),
+            ("controller.v_max_mps", self.controller.v_max_mps),
+            (
+                "controller.torque_rate_max_nmps",
+                self.controller.torque_rate_max_nmps,
+            ),
+            ("controller.d_max_m", self.controller.d_max_m),
+            ("simulation.plant_dt_s", self.simulation.plant_dt_s),
+        ];
+        for (field, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(bad(field, value, "a finite number > 0"));
+            }
+        }
+        let non_negative = [
+            ("vehicle.rolling_resistance", v.rolling_resistance),
+            ("battery.aux_power_w", self.battery.aux_power_w),
+            ("controller.d_min_m", self.controller.d_min_m),
+            ("controller.gap_hard_min_m", self.controller.gap_hard_min_m),
+            ("controller.h_head_s", self.controller.h_head_s),
+            ("controller.h_min_s", self.controller.h_min_s),
+            ("controller.jerk_max_mps3", self.controller.jerk_max_mps3),
+            ("simulation.initial_gap_m", self.simulation.initial_gap_m),
+        ];
+        for (field, value) in non_negative {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(bad(field, value, "a finite number ≥ 0"));
+            }
+        }
+        let w = &self.controller.weights;
+        for (field, value) in [
+            ("controller.weights.w1", w.w1),
+            ("controller.weights.w2", w.w2),
+            ("controller.weights.w3", w.w3),
+            ("controller.weights.w4", w.w4),
+            ("controller.weights.w5", w.w5),
+            ("controller.weights.w6", w.w6),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(bad(field, value, "a finite weight ≥ 0"));
+            }
+        }
+        let c = &self.controller;
+        if !(c.a_min_mps2.is_finite() && c.a_min_mps2 < 0.0) {
+            return Err(bad(
+                "controller.a_min_mps2",
+                c.a_min_mps2,
+                "a finite number < 0",
+            ));
+        }
+        if c.d_min_m >= c.d_max_m {
+            return Err(bad(
+                "controller.d_min_m",
+                c.d_min_m,
+                "less than controller.d_max_m",
+            ));
+        }
+        if self.battery.power_margin > 1.0 {
+            return Err(bad(
+                "battery.power_margin",
+                self.battery.power_margin,
+                "a fraction in (0, 1]",
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.simulation.soc0) {
+            return Err(bad(
+                "simulation.soc0",
+                self.simulation.soc0,
+                "a fraction in [0, 1]",
+            ));
+        }
+        let steps = c.horizon_s / c.dt_s;
+        if (steps - steps.round()).abs() > 1e-9 || steps.round() < 1.0 {
+            return Err(bad(
+                "controller.horizon_s",
+                c.horizon_s,
+                "a whole multiple of controller.dt_s",
+            ));
+        }
+        let s = &self.surrogate;
+        if !(1..=12).contains(&s.degree) {
+            return Err(bad(
+                "surrogate.degree",
+                s.degree as f64,
+                "an integer in 1..=12",
+            ));
+        }
+        if s.samples_speed < 4 || s.samples_torque < 4 {
+            return Err(bad(
+                "surrogate.samples_speed",
+                s.samples_speed.min(s.samples_torque) as f64,
+                "at least 4 samples along each axis",
+            ));
+        }
+        let b = &self.battery;
+        if b.ocv_soc.len() != b.ocv_v.len() || b.ocv_soc.len() < 2 {
+            return Err(bad(
+                "battery.ocv_v",
+                b.ocv_v.len() as f64,
+                "as many voltages as battery.ocv_soc breakpoints (at least 2)",
+            ));
+        }
+        for (i, pair) in b.ocv_soc.windows(2).enumerate() {
+            if pair[1].partial_cmp(&pair[0]) != Some(std::cmp::Ordering::Greater) {
+                return Err(bad(
+                    &format!("battery.ocv_soc[{}]", i + 1),
+                    pair[1],
+                    "strictly increasing SOC breakpoints",
+                ));
+            }
+        }
+        if b.ocv_soc[0] > 0.0 || b.ocv_soc[b.ocv_soc.len() - 1] < 1.0 {
+            return Err(bad(
+                "battery.ocv_soc",
+                b.ocv_soc[0],
+                "breakpoints covering SOC 0 to 1",
+            ));
+        }
+        for (i, &u) in b.ocv_v.iter().enumerate() {
+            if !(u.is_finite() && u > 0.0) {
+                return Err(bad(&format!("battery.ocv_v[{i}]"), u, "a voltage > 0"));
+            }
+            if i > 0 && u < b.ocv_v[i - 1] {
+                return Err(bad(
+                    &format!("battery.ocv_v[{i}]"),
+                    u,
+                    "non-decreasing voltages",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Number of steps N of the MPC horizon.
+    pub fn horizon_steps(&self) -> usize {
+        (self.controller.horizon_s / self.controller.dt_s).round() as usize
+    }
+
+    /// Resolve a motor map reference: built-in name or file path (relative
+    /// to the preset's directory).
+    pub fn resolve_map_path(&self, map: &str) -> PathBuf {
+        let p = Path::new(map);
+        match (&self.base_dir, p.is_relative()) {
+            (Some(dir), true) => dir.join(p),
+            _ => p.to_path_buf(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtin_preset_equals_rust_defaults() {
+        let cfg = VehicleConfig::builtin().unwrap();
+        assert_eq!(cfg, VehicleConfig::default());
+        assert!((cfg.vehicle.k_w() - 0.811).abs() < 1e-3);
+        assert_eq!(cfg.horizon_steps(), 150);
+    }
+
+    #[test]
+    fn defaults_round_trip_through_toml() {
+        let cfg = VehicleConfig::default();
+        let back = VehicleConfig::from_toml_str(&cfg.to_toml(), Path::new("x")).unwrap();
+        assert_eq!(cfg, back);
+    }
+
+    #[test]
+    fn partial_file_overrides_only_its_fields() {
+        let cfg =
+            VehicleConfig::from_toml_str("[vehicle]\nmass_kg = 2000.0\n", Path::new("p.toml"))
+                .unwrap();
+        assert_eq!(cfg.vehicle.mass_kg, 2000.0);
+        assert_eq!(cfg.vehicle.ratio_per_m, 22.91);
+    }
+
+    #[test]
+    fn unknown_field_is_named() {
+        let err = VehicleConfig::from_toml_str("[vehicle]\nmas_kg = 2000.0\n", Path::new("p.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("p.toml") && err.contains("mas_kg"), "{err}");
+    }
+
+    #[test]
+    fn negative_mass_is_rejected_with_field_name() {
+        let err = VehicleConfig::from_toml_str("[vehicle]\nmass_kg = -1.0\n", Path::new("p.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("vehicle.mass_kg") && err.contains("> 0"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn non_monotone_ocv_is_rejected() {
+        let text =
+            "[battery]\nocv_soc = [0.0, 0.6, 0.5, 1.0]\nocv_v = [300.0, 350.0, 360.0, 400.0]\n";
+        let err = VehicleConfig::from_toml_str(text, Path::new("p.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("battery.ocv_soc[2]"), "{err}");
+    }
+}

@@ -14,20 +14,20 @@
 //!
 //! Module map (dependencies point down the list):
 //!
-//! - [`config`]: vehicle presets and all defaults, serde/TOML.
-//! - [`maps`]: motor efficiency maps (`motor-map/1`), interpolation, the
+//! - [`config`] — vehicle presets and all defaults, serde/TOML.
+//! - [`maps`] — motor efficiency maps (`motor-map/1`), interpolation, the
 //!   polynomial surrogate.
-//! - [`models`]: vehicle dynamics, battery, the dual-motor drivetrain and
+//! - [`models`] — vehicle dynamics, battery, the dual-motor drivetrain and
 //!   torque-split rules, the plant step.
-//! - [`cycles`]: EPA drive cycles and speed traces.
-//! - [`baseline`]: lead-vehicle energy with the 1:1 rule and the
+//! - [`cycles`] — EPA drive cycles and speed traces.
+//! - [`baseline`] — lead-vehicle energy with the 1:1 rule and the
 //!   instantaneous optimal split.
-//! - [`scenario`]: traffic scenarios (lead trajectory + signals), the SUMO
+//! - [`scenario`] — traffic scenarios (lead trajectory + signals), the SUMO
 //!   importer.
-//! - [`solver`]: the structure-exploiting interior-point OCP solver.
-//! - [`ocp`]: the eco-driving optimal control problem and its interchange
+//! - [`solver`] — the structure-exploiting interior-point OCP solver.
+//! - [`ocp`] — the eco-driving optimal control problem and its interchange
 //!   format.
-//! - [`report`]: figures.
+//! - [`report`] — figures.
 #![warn(missing_docs)]
 
 pub mod baseline;
@@ -41,4 +41,4 @@ pub mod report;
 pub mod scenario;
 pub mod solver;
 
-
+pub use error::Error;

@@ -1,0 +1,23 @@
+//! `ecodrive config`: print the effective preset.
+
+use ecodrive::config::VehicleConfig;
+use std::process::ExitCode;
+
+/// Arguments of `ecodrive config`.
+#[derive(Debug, clap::Args)]
+pub struct ConfigArgs {
+    /// Print the built-in defaults (ignores --vehicle).
+    #[arg(long)]
+    pub print_defaults: bool,
+}
+
+/// Print the preset (the defaults, or the `--vehicle` file with defaults filled in) as TOML.
+pub fn run(cfg: &VehicleConfig, args: ConfigArgs) -> anyhow::Result<ExitCode> {
+    let shown = if args.print_defaults {
+        VehicleConfig::default()
+    } else {
+        cfg.clone()
+    };
+    print!("{}", shown.to_toml());
+    Ok(ExitCode::SUCCESS)
+}

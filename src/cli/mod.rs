@@ -1,0 +1,52 @@
+//! Command-line interface: argument types and one module per subcommand.
+
+mod baseline;
+mod config;
+mod motors;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Predictive eco-driving of a connected dual-motor battery electric car.
+#[derive(Debug, Parser)]
+#[command(name = "ecodrive", version, about, long_about = None)]
+pub struct Cli {
+    /// Vehicle/controller preset (TOML); default: the built-in preset.
+    #[arg(long, global = true, value_name = "FILE")]
+    pub vehicle: Option<PathBuf>,
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Summarise both motors (envelopes, fits, split ranking) and draw their efficiency maps.
+    Motors(motors::MotorsArgs),
+    /// Energy of a drive cycle with the 1:1 rule and the instantaneous optimal split.
+    Baseline(baseline::BaselineArgs),
+    /// Print or check vehicle presets.
+    Config(config::ConfigArgs),
+}
+
+/// Run a parsed command line.
+pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
+    let cfg = load_config(cli.vehicle.as_deref())?;
+    match cli.command {
+        Command::Motors(a) => motors::run(&cfg, a),
+        Command::Baseline(a) => baseline::run(&cfg, a),
+        Command::Config(a) => config::run(&cfg, a),
+    }
+}
+
+/// The preset from `--vehicle FILE`, or the built-in one.
+pub fn load_config(
+    path: Option<&std::path::Path>,
+) -> anyhow::Result<ecodrive::config::VehicleConfig> {
+    Ok(match path {
+        Some(p) => ecodrive::config::VehicleConfig::from_file(p)?,
+        None => ecodrive::config::VehicleConfig::builtin()?,
+    })
+}
