@@ -1,0 +1,1 @@
+//! SUMO importer (under construction).
