@@ -349,6 +349,7 @@ def bundle(work: Path, seed: int, generator: str) -> None:
             "--tls", str(work / "tls.xml"),
             "--vehicle", vid,
             "--name", f"corridor-{vid}",
+            "--length", "4.8",
             "--seed", str(seed),
             "--generator", generator,
             "--sumo-version", SUMO_VERSION,
@@ -453,9 +454,9 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=20261213)
     ap.add_argument("--end", type=float, default=3600.0, help="simulation end, s")
     ap.add_argument("--leads", type=int, default=40, help="candidate lead vehicles")
-    ap.add_argument("--main-vph", type=float, default=900.0)
-    ap.add_argument("--side-vph", type=float, default=200.0)
-    ap.add_argument("--turn-vph", type=float, default=45.0)
+    ap.add_argument("--main-vph", type=float, default=650.0)
+    ap.add_argument("--side-vph", type=float, default=130.0)
+    ap.add_argument("--turn-vph", type=float, default=30.0)
     a = ap.parse_args()
     generator = "python3 tools/sumo/pipeline.py " + " ".join(sys.argv[1:])
     check_sumo_version()
