@@ -255,7 +255,6 @@ impl Network {
         let mut net = Network::default();
         let mut edge_ix: HashMap<String, usize> = HashMap::new();
         let mut edge_lanes: Vec<Vec<usize>> = Vec::new();
-        let mut edge_internal: Vec<bool> = Vec::new();
         let mut cur_edge: Option<usize> = None;
         let mut conns: Vec<(String, String, String, String, Option<String>, Option<String>, Option<String>)> =
             Vec::new();
@@ -271,7 +270,6 @@ impl Network {
                         let ix = edge_lanes.len();
                         edge_ix.insert(id, ix);
                         edge_lanes.push(Vec::new());
-                        edge_internal.push(attr(e, b"function").as_deref() == Some("internal"));
                         cur_edge = Some(ix);
                     }
                     b"lane" => {
@@ -353,10 +351,9 @@ impl Network {
                 tl,
             });
         }
-        for (e, lanes) in edge_lanes.iter().enumerate() {
-            if edge_internal[e] {
-                continue;
-            }
+        // Lane changes: between sibling lanes of an edge (SUMO also changes
+        // lanes on multi-lane internal edges).
+        for lanes in &edge_lanes {
             for &a in lanes {
                 for &b in lanes {
                     if a != b {

@@ -218,11 +218,11 @@ def build_net(work: Path, nodes: list[tuple[str, float, float]]) -> list[str]:
 # ---------------------------------------------------------------- demand
 
 VTYPES = """
-    <vType id="car" vClass="passenger" length="4.8" minGap="2.5" carFollowModel="IDM"
-           accel="2.0" decel="3.0" emergencyDecel="6.0" tau="1.0" delta="4" stepping="0.25"
+    <vType id="car" vClass="passenger" length="4.8" minGap="2.5" carFollowModel="EIDM"
+           accel="2.0" decel="3.0" emergencyDecel="6.0" tau="1.0" delta="4" stepping="0.25" jerkmax="3.0"
            speedFactor="normc(0.97,0.05,0.85,1.0)" lcStrategic="1.0" lcCooperative="1.0"/>
-    <vType id="lead" vClass="passenger" length="4.8" minGap="2.5" carFollowModel="IDM"
-           accel="2.0" decel="3.0" emergencyDecel="6.0" tau="1.0" delta="4" stepping="0.25"
+    <vType id="lead" vClass="passenger" length="4.8" minGap="2.5" carFollowModel="EIDM"
+           accel="2.0" decel="3.0" emergencyDecel="6.0" tau="1.0" delta="4" stepping="0.25" jerkmax="3.0"
            speedFactor="normc(0.97,0.04,0.88,1.0)" color="1,0,0"/>
 """
 
@@ -328,10 +328,17 @@ REFERENCE = [("101", 163.4), ("9799", 293.7), ("10196", 363.9), ("11084", 303.9)
 
 
 def ecodrive_bin() -> list[str]:
-    exe = REPO / "target" / "release" / "ecodrive"
-    if not exe.exists():
-        run(["cargo", "build", "--release", "--bin", "ecodrive"], REPO)
-    return [str(exe)]
+    """The ecodrive CLI: $ECODRIVE_BIN, else target/{release,debug}/ecodrive
+    (built with cargo when neither exists)."""
+    env = os.environ.get("ECODRIVE_BIN")
+    if env:
+        return [env]
+    for prof in ("release", "debug"):
+        exe = REPO / "target" / prof / "ecodrive"
+        if exe.exists():
+            return [str(exe)]
+    run(["cargo", "build", "--bin", "ecodrive"], REPO)
+    return [str(REPO / "target" / "debug" / "ecodrive")]
 
 
 def bundle(work: Path, seed: int, generator: str) -> None:
