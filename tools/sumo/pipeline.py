@@ -341,11 +341,28 @@ def ecodrive_bin() -> list[str]:
     return [str(REPO / "target" / "debug" / "ecodrive")]
 
 
+def describe(route: tuple[str, str]) -> str:
+    """Human-readable route, e.g. 'eastbound W -> E (full corridor)'."""
+    frm, to = route
+    a, b = frm.split("_")[0], to.split("_")[-1]
+    main = [n for n, _, _ in MAIN_NODES]
+
+    def x(node: str) -> float:
+        k = node.lstrip("NS")
+        return dict((n, xx) for n, xx, _ in MAIN_NODES).get(node if node in main else f"J{k}", 0.0)
+
+    direction = "eastbound" if x(b) > x(a) else "westbound"
+    full = " (full corridor)" if {a, b} == {"W", "E"} else ""
+    return f"{direction} {a} -> {b}{full}"
+
+
 def bundle(work: Path, seed: int, generator: str) -> None:
     exe = ecodrive_bin()
     leads = json.loads((work / "leads.json").read_text())
     tmp = work / "imported"
     tmp.mkdir(exist_ok=True)
+    routes = {t.get("id"): (t.get("from"), t.get("to"))
+              for t in ET.parse(work / "corridor.rou.xml").getroot().iter("trip")}
     passed = []
     for vid in leads:
         out = tmp / f"{vid}.json"
@@ -407,11 +424,11 @@ def bundle(work: Path, seed: int, generator: str) -> None:
             ref, dur = analogs[vid]
             name = f"analog-{ref}"
             sc["reference_analog"] = ref
-            sc["description"] = (f"Reference-analog of vehicle {ref} ({dur} s in the reference); "
-                                 f"SUMO vehicle {vid} on the ecodrive corridor")
+            sc["description"] = (f"Reference-analog of vehicle {ref} ({dur} s in the reference): "
+                                 f"SUMO vehicle {vid}, {describe(routes[vid])}")
         else:
             name = f"corridor-{vid}"
-            sc["description"] = f"SUMO vehicle {vid} on the ecodrive corridor"
+            sc["description"] = f"SUMO vehicle {vid}, {describe(routes[vid])}"
         sc["name"] = name
         raw = json.dumps(sc, separators=(",", ":")).encode()
         # Write the human-readable form through ecodrive itself (one row per line).
@@ -421,7 +438,8 @@ def bundle(work: Path, seed: int, generator: str) -> None:
         with open(plain, "rb") as fi, gzip.GzipFile(dest / f"{name}.json.gz", "wb", mtime=0) as fo:
             fo.write(fi.read())
         entries.append((name, vid, rep, analogs.get(vid, (None, None))[0]))
-    entries.sort(key=lambda e: (not e[0].startswith("analog"), e[0]))
+    ref_order = [r for r, _ in REFERENCE]
+    entries.sort(key=lambda e: (e[3] is None, ref_order.index(e[3]) if e[3] else 0, e[0]))
     for name, vid, rep, ref in entries:
         manifest += [
             "[[scenario]]",

@@ -1,0 +1,253 @@
+//! SUMO importer on the committed fixtures (tests/fixtures/sumo/, made by
+//! `tools/sumo/pipeline.py fixtures`; no SUMO needed).
+
+use ecodrive::scenario::{audit, sumo, AuditLimits, Scenario, ScenarioError};
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+fn fx(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/sumo")
+        .join(name)
+}
+
+fn opts() -> sumo::ImportOptions {
+    sumo::ImportOptions {
+        lead_length_m: 4.8,
+        ..Default::default()
+    }
+}
+
+fn import(vehicle: &str) -> Result<Scenario, ScenarioError> {
+    sumo::import(
+        &fx("mini.net.xml"),
+        &fx("mini.fcd.xml.gz"),
+        &fx("mini.tls.xml"),
+        vehicle,
+        &opts(),
+    )
+}
+
+fn fcd_text() -> String {
+    let mut s = String::new();
+    flate2::read::GzDecoder::new(std::fs::File::open(fx("mini.fcd.xml.gz")).unwrap())
+        .read_to_string(&mut s)
+        .unwrap();
+    s
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::File::create(&p)
+        .unwrap()
+        .write_all(text.as_bytes())
+        .unwrap();
+    p
+}
+
+#[test]
+fn imports_a_corridor_vehicle() {
+    let sc = import("lead00").unwrap();
+    assert_eq!(sc.metadata.source, "sumo");
+    assert_eq!(sc.metadata.vehicle_id.as_deref(), Some("lead00"));
+    assert_eq!(sc.metadata.sumo_version.as_deref(), Some("1.28.0"));
+    assert!(sc.metadata.seed.is_some());
+    assert!((sc.dt_s() - 0.1).abs() < 1e-9);
+    assert_eq!(sc.lead_length_m, 4.8);
+    // lead00 drives the whole mini corridor W -> E (1.3 km, J1 at x = 420 m,
+    // J2 at x = 900 m): two stop lines a few metres before the junction centres
+    assert_eq!(sc.signals.len(), 2, "{:?}", sc.signals);
+    let s1 = sc.signals[0].stop_line_m;
+    let s2 = sc.signals[1].stop_line_m;
+    assert!(s1 > 400.0 && s1 < 420.0, "{s1}");
+    assert!(s2 > 880.0 && s2 < 900.0, "{s2}");
+    assert!(sc.signals[0].id.starts_with("J1:"));
+    assert!(sc.signals[1].id.starts_with("J2:"));
+    assert!(sc.distance_m() > 1250.0 && sc.distance_m() < 1310.0, "{}", sc.distance_m());
+    // signal timelines cover the trip and alternate states
+    for s in &sc.signals {
+        let (a, b) = s.coverage().unwrap();
+        assert!(a <= 0.0 && b >= sc.duration_s());
+        assert!(s.intervals.len() >= 3);
+        for w in s.intervals.windows(2) {
+            assert_ne!(w[0].state, w[1].state);
+        }
+    }
+    // grade comes from the node elevations (J1 at 3 m, W at 0 m)
+    assert!(sc.grade_at(200.0) > 0.003 && sc.grade_at(200.0) < 0.01, "{}", sc.grade_at(200.0));
+    assert!((sc.speed_limit_at(100.0) - 20.0).abs() < 1e-9);
+    let rep = audit(&sc, &AuditLimits::default());
+    assert!(rep.passed, "{:?}", rep.failures);
+    assert_eq!(rep.red_crossings, 0);
+}
+
+#[test]
+fn every_fixture_vehicle_imports_and_round_trips() {
+    let dir = tempfile::tempdir().unwrap();
+    for v in ["lead00", "lead01", "lead02", "lead03"] {
+        let sc = match import(v) {
+            Ok(sc) => sc,
+            // a partial trip may legitimately avoid the signals
+            Err(ScenarioError::NoSignal { .. }) => continue,
+            Err(e) => panic!("{v}: {e}"),
+        };
+        let p = dir.path().join(format!("{v}.json"));
+        sc.write(&p).unwrap();
+        let back = Scenario::from_path(&p).unwrap();
+        assert_eq!(back.signals.len(), sc.signals.len());
+        assert_eq!(back.lead.len(), sc.lead.len());
+        let rep = audit(&back, &AuditLimits::default());
+        assert_eq!(rep.red_crossings, 0, "{v}: {:?}", rep.failures);
+        assert!(rep.checks.iter().find(|c| c.name == "kinematics").unwrap().passed, "{v}: {:?}", rep.failures);
+    }
+}
+
+#[test]
+fn plain_fcd_equals_gzip_fcd() {
+    let dir = tempfile::tempdir().unwrap();
+    let plain = write(dir.path(), "fcd.xml", &fcd_text());
+    let a = import("lead00").unwrap();
+    let b = sumo::import(&fx("mini.net.xml"), &plain, &fx("mini.tls.xml"), "lead00", &opts()).unwrap();
+    assert_eq!(a.lead, b.lead);
+    assert_eq!(a.signals, b.signals);
+}
+
+#[test]
+fn unknown_vehicle_is_named_with_hint() {
+    let err = import("nobody").unwrap_err();
+    let msg = err.to_string();
+    assert!(matches!(err, ScenarioError::UnknownVehicle { .. }), "{msg}");
+    assert!(msg.contains("nobody") && msg.contains("mini.fcd.xml.gz"), "{msg}");
+    assert!(msg.contains("lead0"), "hint lists ids that exist: {msg}");
+}
+
+#[test]
+fn truncated_fcd_is_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = fcd_text();
+    // cut in the middle of the vehicle records, at a line boundary and mid-tag
+    let cut = text[..text.len() / 2].rfind('\n').unwrap();
+    for (name, t) in [("cut_line.xml", &text[..cut]), ("cut_tag.xml", &text[..cut + 20])] {
+        let p = write(dir.path(), name, t);
+        let err = sumo::import(&fx("mini.net.xml"), &p, &fx("mini.tls.xml"), "lead00", &opts()).unwrap_err();
+        let msg = err.to_string();
+        assert!(matches!(err, ScenarioError::Syntax { .. }), "{msg}");
+        assert!(msg.contains(name) && msg.contains("truncated"), "{msg}");
+    }
+    // truncated gzip stream
+    let gz = std::fs::read(fx("mini.fcd.xml.gz")).unwrap();
+    let p = dir.path().join("cut.xml.gz");
+    std::fs::write(&p, &gz[..gz.len() / 2]).unwrap();
+    let msg = sumo::import(&fx("mini.net.xml"), &p, &fx("mini.tls.xml"), "lead00", &opts())
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("cut.xml.gz"), "{msg}");
+}
+
+#[test]
+fn truncated_net_and_tls_are_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let net = std::fs::read_to_string(fx("mini.net.xml")).unwrap();
+    let p = write(dir.path(), "cut.net.xml", &net[..net.len() * 2 / 3]);
+    let msg = sumo::import(&p, &fx("mini.fcd.xml.gz"), &fx("mini.tls.xml"), "lead00", &opts())
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("cut.net.xml") && msg.contains("truncated"), "{msg}");
+
+    let tls = std::fs::read_to_string(fx("mini.tls.xml")).unwrap();
+    let p = write(dir.path(), "cut.tls.xml", &tls[..tls.len() / 2]);
+    let msg = sumo::import(&fx("mini.net.xml"), &fx("mini.fcd.xml.gz"), &p, "lead00", &opts())
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("cut.tls.xml") && msg.contains("truncated"), "{msg}");
+}
+
+#[test]
+fn vehicle_without_signal_is_reported() {
+    // the same net with every traffic-light attribute removed
+    let dir = tempfile::tempdir().unwrap();
+    let net = std::fs::read_to_string(fx("mini.net.xml")).unwrap();
+    let stripped = net.replace(" tl=\"J1\"", "").replace(" tl=\"J2\"", "");
+    assert_ne!(stripped, net);
+    let p = write(dir.path(), "plain.net.xml", &stripped);
+    let err = sumo::import(&p, &fx("mini.fcd.xml.gz"), &fx("mini.tls.xml"), "lead00", &opts()).unwrap_err();
+    let msg = err.to_string();
+    assert!(matches!(err, ScenarioError::NoSignal { .. }), "{msg}");
+    assert!(msg.contains("lead00") && msg.contains("never meets a traffic light"), "{msg}");
+}
+
+#[test]
+fn inconsistent_files_are_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    // TLS log without J1
+    let tls = std::fs::read_to_string(fx("mini.tls.xml")).unwrap();
+    let no_j1: String = tls
+        .lines()
+        .filter(|l| !l.contains("id=\"J1\""))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let p = write(dir.path(), "noj1.tls.xml", &no_j1);
+    let msg = sumo::import(&fx("mini.net.xml"), &fx("mini.fcd.xml.gz"), &p, "lead00", &opts())
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("noj1.tls.xml") && msg.contains("`J1`"), "{msg}");
+
+    // state strings shorter than the net's link indices
+    let short = regex_lite_replace_states(&tls);
+    let p = write(dir.path(), "short.tls.xml", &short);
+    let msg = sumo::import(&fx("mini.net.xml"), &fx("mini.fcd.xml.gz"), &p, "lead00", &opts())
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("short.tls.xml") && msg.contains("linkIndex"), "{msg}");
+
+    // FCD on a lane the net does not have
+    let fcd = fcd_text().replace("lane=\"W_J1_1\"", "lane=\"nowhere_0\"");
+    let p = write(dir.path(), "wrong.fcd.xml", &fcd);
+    let msg = sumo::import(&fx("mini.net.xml"), &p, &fx("mini.tls.xml"), "lead00", &opts())
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("wrong.fcd.xml") && msg.contains("nowhere_0"), "{msg}");
+
+    // a gap in the vehicle's records (e.g. a teleport)
+    let text = fcd_text();
+    let mut out = String::new();
+    let mut n = 0usize;
+    for line in text.lines() {
+        if line.contains("id=\"lead00\"") {
+            n += 1;
+            // drop records 100..130 of the vehicle
+            if (100..130).contains(&n) {
+                continue;
+            }
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    let p = write(dir.path(), "gap.fcd.xml", &out);
+    let msg = sumo::import(&fx("mini.net.xml"), &p, &fx("mini.tls.xml"), "lead00", &opts())
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("gap.fcd.xml") && msg.contains("not evenly spaced"), "{msg}");
+
+    // not a SUMO network at all
+    let p = write(dir.path(), "wrong.net.xml", "<routes><vehicle id=\"x\"/></routes>");
+    let msg = sumo::import(&p, &fx("mini.fcd.xml.gz"), &fx("mini.tls.xml"), "lead00", &opts())
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("wrong.net.xml") && msg.contains("<net>"), "{msg}");
+}
+
+/// Cut every `state="..."` of the TLS log to 2 characters.
+fn regex_lite_replace_states(tls: &str) -> String {
+    let mut out = String::new();
+    let mut rest = tls;
+    while let Some(i) = rest.find("state=\"") {
+        out.push_str(&rest[..i + 7]);
+        rest = &rest[i + 7..];
+        let j = rest.find('"').unwrap();
+        out.push_str(&rest[..j.min(2)]);
+        rest = &rest[j..];
+    }
+    out.push_str(rest);
+    out
+}
