@@ -3,6 +3,7 @@
 mod baseline;
 mod config;
 mod motors;
+pub mod scenario;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -29,6 +30,8 @@ pub enum Command {
     Baseline(baseline::BaselineArgs),
     /// Print or check vehicle presets.
     Config(config::ConfigArgs),
+    /// Traffic scenarios: list, show, check, plot, import from SUMO.
+    Scenario(scenario::ScenarioArgs),
 }
 
 /// Run a parsed command line.
@@ -38,6 +41,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Motors(a) => motors::run(&cfg, a),
         Command::Baseline(a) => baseline::run(&cfg, a),
         Command::Config(a) => config::run(&cfg, a),
+        Command::Scenario(a) => scenario::run(a).map(|()| ExitCode::SUCCESS),
     }
 }
 
