@@ -40,5 +40,3 @@ pub mod ocp;
 pub mod report;
 pub mod scenario;
 pub mod solver;
-
-

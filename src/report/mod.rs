@@ -16,11 +16,8 @@ pub fn init_fonts() {
     INIT.call_once(|| {
         // The embedded font is a valid TTF; registration can only fail on a
         // malformed font, which a unit test rules out.
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            plotters::style::FontStyle::Normal,
-            FONT,
-        );
+        let _ =
+            plotters::style::register_font("sans-serif", plotters::style::FontStyle::Normal, FONT);
     });
 }
 
@@ -56,8 +53,12 @@ mod tests {
         {
             let root = BitMapBackend::new(&path, (200, 100)).into_drawing_area();
             root.fill(&WHITE).unwrap();
-            root.draw_text("ecodrive", &("sans-serif", 20).into_font().color(&BLACK), (10, 10))
-                .unwrap();
+            root.draw_text(
+                "ecodrive",
+                &("sans-serif", 20).into_font().color(&BLACK),
+                (10, 10),
+            )
+            .unwrap();
             root.present().unwrap();
         }
         assert!(std::fs::metadata(&path).unwrap().len() > 100);

@@ -1,0 +1,448 @@
+//! Mapping of an [`OcpInstance`] onto the generic stage-wise solver.
+//!
+//! Stage variables (internal units: torques in [`TORQUE_UNIT`] N·m, brake
+//! force in [`BRAKE_UNIT`] N, the power row in [`POWER_UNIT`] W):
+//!
+//! - `x_k = (d, v, soc, T_f,k−1, T_r,k−1)` for k = 0..n (the previous
+//!   torques make the torque-rate rows stage-local),
+//! - `u_0 = (T_f, T_r, F_b)`, `u_k = (T_f, T_r, F_b, s1_k, s2_k)` for
+//!   k = 1..n−1, `u_n = (s1_n, s2_n)`.
+
+use super::instance::OcpInstance;
+use crate::solver::{EvalError, OcpProblem, StageDerivs, StageDims, StageValues};
+
+/// Internal torque unit, N·m.
+pub const TORQUE_UNIT: f64 = 100.0;
+/// Internal brake-force unit, N.
+pub const BRAKE_UNIT: f64 = 1000.0;
+/// Internal unit of the battery-power row, W.
+pub const POWER_UNIT: f64 = 1000.0;
+
+/// Sign restriction of one stage's torques.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SignPattern {
+    /// No restriction (relaxed problem).
+    Free,
+    /// `T_f ≥ 0` and `T_r ≥ 0`.
+    Positive,
+    /// `T_f ≤ 0` and `T_r ≤ 0`.
+    Negative,
+}
+
+const NX: usize = 5;
+const N_CTRL_ROWS: usize = 11;
+const N_STATE_ROWS: usize = 7;
+const D: usize = 0;
+const V: usize = 1;
+const SOC: usize = 2;
+const TFP: usize = 3;
+const TRP: usize = 4;
+const TF: usize = 5;
+const TR: usize = 6;
+const FB: usize = 7;
+
+/// The eco-driving OCP as a stage-wise problem with a per-stage sign
+/// pattern.
+#[derive(Debug, Clone)]
+pub struct EcoOcp<'a> {
+    /// The instance.
+    pub inst: &'a OcpInstance,
+    /// Sign pattern for k = 0..n−1.
+    pub pattern: Vec<SignPattern>,
+}
+
+struct Kin {
+    a: f64,
+    a_v: f64,
+    a_vv: f64,
+    p: f64,
+    pg: [f64; 3], // dP/d(v, tf, tr)
+    ph: [[f64; 3]; 3],
+}
+
+impl<'a> EcoOcp<'a> {
+    /// Problem with all stages free (relaxed same-sign constraint).
+    pub fn new(inst: &'a OcpInstance) -> Self {
+        Self {
+            inst,
+            pattern: vec![SignPattern::Free; inst.n()],
+        }
+    }
+
+    fn s1_index(&self, k: usize) -> usize {
+        if k == self.inst.n() {
+            NX
+        } else {
+            NX + 3
+        }
+    }
+
+    fn kin(&self, k: usize, w: &[f64], second: bool) -> Kin {
+        let inst = self.inst;
+        let veh = &inst.vehicle;
+        let v = w[V];
+        let tf = w[TF] * TORQUE_UNIT;
+        let tr = w[TR] * TORQUE_UNIT;
+        let fb = w[FB] * BRAKE_UNIT;
+        let phi = inst.grade[k];
+        let mg = veh.mass * veh.g;
+        let th = (v / veh.v_eps).tanh();
+        let sech2 = 1.0 - th * th;
+        let a = (veh.ratio * (tf + tr)
+            - fb
+            - mg * phi.sin()
+            - veh.mu_r * mg * phi.cos() * th
+            - 0.5 * veh.k_w * v * v)
+            / veh.mass;
+        let a_v = (-veh.mu_r * mg * phi.cos() * sech2 / veh.v_eps - veh.k_w * v) / veh.mass;
+        let a_vv = (2.0 * veh.mu_r * mg * phi.cos() * sech2 * th / (veh.v_eps * veh.v_eps)
+            - veh.k_w)
+            / veh.mass;
+        let om = veh.ratio * v;
+        let (pf, pr) = if second {
+            (
+                inst.motors.front.poly.power_derivs(om, tf),
+                inst.motors.rear.poly.power_derivs(om, tr),
+            )
+        } else {
+            let mut a = crate::ocp::instance::PowerDerivs::default();
+            let mut b = a;
+            a.p = inst.motors.front.poly.power(om, tf);
+            b.p = inst.motors.rear.poly.power(om, tr);
+            (a, b)
+        };
+        let r = veh.ratio;
+        let tu = TORQUE_UNIT;
+        Kin {
+            a,
+            a_v,
+            a_vv,
+            p: pf.p + pr.p + inst.battery.p_aux,
+            pg: [r * (pf.p_w + pr.p_w), tu * pf.p_t, tu * pr.p_t],
+            ph: [
+                [
+                    r * r * (pf.p_ww + pr.p_ww),
+                    r * tu * pf.p_wt,
+                    r * tu * pr.p_wt,
+                ],
+                [r * tu * pf.p_wt, tu * tu * pf.p_tt, 0.0],
+                [r * tu * pr.p_wt, 0.0, tu * tu * pr.p_tt],
+            ],
+        }
+    }
+
+    fn current(&self, p: f64, k: usize) -> Result<(f64, f64, f64), EvalError> {
+        let b = &self.inst.battery;
+        let disc = b.u_oc * b.u_oc - 4.0 * p * b.r_b;
+        if disc.is_nan() || disc <= 0.0 {
+            return Err(EvalError {
+                stage: k,
+                message: format!("battery power {p} W outside the square-root domain"),
+            });
+        }
+        let sq = disc.sqrt();
+        Ok((
+            (b.u_oc - sq) / (2.0 * b.r_b),
+            1.0 / sq,
+            2.0 * b.r_b / (disc * sq),
+        ))
+    }
+
+    fn values(
+        &self,
+        k: usize,
+        w: &[f64],
+        out: &mut StageValues,
+        kin: Option<&Kin>,
+    ) -> Result<(), EvalError> {
+        let inst = self.inst;
+        let n = inst.n();
+        let wt = &inst.weights;
+        let mut cost = 0.0;
+        if k < n {
+            let own;
+            let kn = match kin {
+                Some(k) => k,
+                None => {
+                    own = self.kin(k, w, false);
+                    &own
+                }
+            };
+            let (cur, _, _) = self.current(kn.p, k)?;
+            let dt = inst.horizon.dt;
+            out.f[D] = w[D] + dt * w[V];
+            out.f[V] = w[V] + dt * kn.a;
+            out.f[SOC] = w[SOC] - dt * cur / inst.battery.capacity_as;
+            out.f[TFP] = w[TF];
+            out.f[TRP] = w[TR];
+            cost += wt.w1 * kn.a * kn.a + wt.w2 * kn.p;
+            let om = inst.vehicle.ratio * w[V];
+            let g = &mut out.g;
+            g[0] = kn.a;
+            g[1] = w[FB];
+            g[2] = w[TF] - inst.motors.front.envelope.t_max_at(om).0 / TORQUE_UNIT;
+            g[3] = w[TF] - inst.motors.front.envelope.t_min_at(om).0 / TORQUE_UNIT;
+            g[4] = w[TR] - inst.motors.rear.envelope.t_max_at(om).0 / TORQUE_UNIT;
+            g[5] = w[TR] - inst.motors.rear.envelope.t_min_at(om).0 / TORQUE_UNIT;
+            g[6] = w[TF] - w[TFP];
+            g[7] = w[TR] - w[TRP];
+            g[8] = kn.p / POWER_UNIT;
+            g[9] = w[TF];
+            g[10] = w[TR];
+        }
+        if k >= 1 {
+            let o = if k < n { N_CTRL_ROWS } else { 0 };
+            let i1 = self.s1_index(k);
+            let (s1, s2) = (w[i1], w[i1 + 1]);
+            let g = &mut out.g;
+            g[o] = w[V];
+            g[o + 1] = w[SOC];
+            g[o + 2] = w[D] + s1;
+            g[o + 3] = w[D] + inst.car_following.h_min * w[V] - s2;
+            g[o + 4] = w[D];
+            g[o + 5] = s1;
+            g[o + 6] = s2;
+            cost += wt.w5 * s1 * s1 + wt.w6 * s2 * s2;
+        }
+        if k == n {
+            let cf = &inst.car_following;
+            let gap = inst.lead.d[n] - w[D] - cf.h_head * inst.lead.v[n] - cf.d_min;
+            cost += wt.w3 * gap * gap + wt.w4 * (w[V] - inst.lead.v[n]).powi(2);
+        }
+        out.cost = cost;
+        Ok(())
+    }
+}
+
+impl OcpProblem for EcoOcp<'_> {
+    fn horizon(&self) -> usize {
+        self.inst.n()
+    }
+
+    fn dims(&self, k: usize) -> StageDims {
+        let n = self.inst.n();
+        if k == 0 {
+            StageDims {
+                nx: NX,
+                nu: 3,
+                ng: N_CTRL_ROWS,
+            }
+        } else if k < n {
+            StageDims {
+                nx: NX,
+                nu: 5,
+                ng: N_CTRL_ROWS + N_STATE_ROWS,
+            }
+        } else {
+            StageDims {
+                nx: NX,
+                nu: 2,
+                ng: N_STATE_ROWS,
+            }
+        }
+    }
+
+    fn initial_state(&self, x0: &mut [f64]) {
+        let i = &self.inst.initial;
+        x0.copy_from_slice(&[
+            i.d,
+            i.v,
+            i.soc,
+            i.t_front / TORQUE_UNIT,
+            i.t_rear / TORQUE_UNIT,
+        ]);
+    }
+
+    fn bounds(&self, k: usize, lo: &mut [f64], hi: &mut [f64]) {
+        let inst = self.inst;
+        let n = inst.n();
+        let inf = f64::INFINITY;
+        let l = &inst.limits;
+        if k < n {
+            let rate = l.torque_rate_max * inst.horizon.dt / TORQUE_UNIT;
+            let rows: [(f64, f64); N_CTRL_ROWS] = [
+                (l.a_min, l.a_max),
+                (0.0, l.f_brake_max / BRAKE_UNIT),
+                (-inf, 0.0),
+                (0.0, inf),
+                (-inf, 0.0),
+                (0.0, inf),
+                (-rate, rate),
+                (-rate, rate),
+                (
+                    inst.battery.p_min / POWER_UNIT,
+                    inst.battery.p_max / POWER_UNIT,
+                ),
+                (-inf, inf),
+                (-inf, inf),
+            ];
+            for (i, (a, b)) in rows.into_iter().enumerate() {
+                lo[i] = a;
+                hi[i] = b;
+            }
+            let (a, b) = match self.pattern[k] {
+                SignPattern::Free => (-inf, inf),
+                SignPattern::Positive => (0.0, inf),
+                SignPattern::Negative => (-inf, 0.0),
+            };
+            lo[9] = a;
+            hi[9] = b;
+            lo[10] = a;
+            hi[10] = b;
+        }
+        if k >= 1 {
+            let o = if k < n { N_CTRL_ROWS } else { 0 };
+            let cf = &inst.car_following;
+            let ld = inst.lead.d[k];
+            let rows: [(f64, f64); N_STATE_ROWS] = [
+                (0.0, l.v_max[k].min(l.omega_max / inst.vehicle.ratio)),
+                (0.0, 1.0),
+                (ld - cf.d_max, inf),
+                (-inf, ld - cf.d_min),
+                (inst.d_lower(k), inst.d_upper(k)),
+                (0.0, inf),
+                (0.0, inf),
+            ];
+            for (i, (a, b)) in rows.into_iter().enumerate() {
+                lo[o + i] = a;
+                hi[o + i] = b;
+            }
+        }
+    }
+
+    fn eval_values(&self, k: usize, w: &[f64], out: &mut StageValues) -> Result<(), EvalError> {
+        self.values(k, w, out, None)
+    }
+
+    fn eval_derivs(
+        &self,
+        k: usize,
+        w: &[f64],
+        lam_next: &[f64],
+        nu: &[f64],
+        out: &mut StageDerivs,
+    ) -> Result<(), EvalError> {
+        let inst = self.inst;
+        let n = inst.n();
+        let nw = w.len();
+        out.grad.iter_mut().for_each(|v| *v = 0.0);
+        out.fjac.iter_mut().for_each(|v| *v = 0.0);
+        out.gjac.iter_mut().for_each(|v| *v = 0.0);
+        out.hess.iter_mut().for_each(|v| *v = 0.0);
+        let wt = &inst.weights;
+        if k < n {
+            let kn = self.kin(k, w, true);
+            self.values(k, w, &mut out.val, Some(&kn))?;
+            let (_, i1, i2) = self.current(kn.p, k)?;
+            let dt = inst.horizon.dt;
+            let cap = inst.battery.capacity_as;
+            let veh = &inst.vehicle;
+            // gradients of a and P over w (sparse)
+            let mut ga = [0.0; 8];
+            ga[V] = kn.a_v;
+            ga[TF] = veh.ratio * TORQUE_UNIT / veh.mass;
+            ga[TR] = ga[TF];
+            ga[FB] = -BRAKE_UNIT / veh.mass;
+            let mut gp = [0.0; 8];
+            gp[V] = kn.pg[0];
+            gp[TF] = kn.pg[1];
+            gp[TR] = kn.pg[2];
+            // cost gradient
+            for j in 0..8 {
+                out.grad[j] += 2.0 * wt.w1 * kn.a * ga[j] + wt.w2 * gp[j];
+            }
+            // dynamics Jacobian (rows d, v, soc, tfp, trp)
+            let fj = &mut out.fjac;
+            fj[D * nw + D] = 1.0;
+            fj[D * nw + V] = dt;
+            fj[V * nw + V] = 1.0;
+            for j in 0..8 {
+                fj[V * nw + j] += dt * ga[j];
+                fj[SOC * nw + j] = -dt * i1 * gp[j] / cap;
+            }
+            fj[SOC * nw + SOC] = 1.0;
+            fj[TFP * nw + TF] = 1.0;
+            fj[TRP * nw + TR] = 1.0;
+            // constraint Jacobian
+            let om = veh.ratio * w[V];
+            let gj = &mut out.gjac;
+            for j in 0..8 {
+                gj[j] = ga[j];
+                gj[8 * nw + j] = gp[j] / POWER_UNIT;
+            }
+            gj[nw + FB] = 1.0;
+            let sf_max = inst.motors.front.envelope.t_max_at(om).1;
+            let sf_min = inst.motors.front.envelope.t_min_at(om).1;
+            let sr_max = inst.motors.rear.envelope.t_max_at(om).1;
+            let sr_min = inst.motors.rear.envelope.t_min_at(om).1;
+            gj[2 * nw + TF] = 1.0;
+            gj[2 * nw + V] = -veh.ratio * sf_max / TORQUE_UNIT;
+            gj[3 * nw + TF] = 1.0;
+            gj[3 * nw + V] = -veh.ratio * sf_min / TORQUE_UNIT;
+            gj[4 * nw + TR] = 1.0;
+            gj[4 * nw + V] = -veh.ratio * sr_max / TORQUE_UNIT;
+            gj[5 * nw + TR] = 1.0;
+            gj[5 * nw + V] = -veh.ratio * sr_min / TORQUE_UNIT;
+            gj[6 * nw + TF] = 1.0;
+            gj[6 * nw + TFP] = -1.0;
+            gj[7 * nw + TR] = 1.0;
+            gj[7 * nw + TRP] = -1.0;
+            gj[9 * nw + TF] = 1.0;
+            gj[10 * nw + TR] = 1.0;
+            // Hessian of the Lagrangian
+            let lam_v = lam_next[V];
+            let lam_soc = lam_next[SOC];
+            let c_aa = 2.0 * wt.w1;
+            let c_a = 2.0 * wt.w1 * kn.a + lam_v * dt + nu[0];
+            let c_p = wt.w2 - lam_soc * dt * i1 / cap + nu[8] / POWER_UNIT;
+            let c_pp = -lam_soc * dt * i2 / cap;
+            let h = &mut out.hess;
+            for a in 0..8 {
+                if ga[a] == 0.0 && gp[a] == 0.0 {
+                    continue;
+                }
+                for b in 0..8 {
+                    h[a * nw + b] += c_aa * ga[a] * ga[b] + c_pp * gp[a] * gp[b];
+                }
+            }
+            h[V * nw + V] += c_a * kn.a_vv;
+            let idx = [V, TF, TR];
+            for (ia, &a) in idx.iter().enumerate() {
+                for (ib, &b) in idx.iter().enumerate() {
+                    h[a * nw + b] += c_p * kn.ph[ia][ib];
+                }
+            }
+        } else {
+            self.values(k, w, &mut out.val, None)?;
+        }
+        if k >= 1 {
+            let o = if k < n { N_CTRL_ROWS } else { 0 };
+            let i1 = self.s1_index(k);
+            let (s1, s2) = (w[i1], w[i1 + 1]);
+            out.grad[i1] += 2.0 * wt.w5 * s1;
+            out.grad[i1 + 1] += 2.0 * wt.w6 * s2;
+            out.hess[i1 * nw + i1] += 2.0 * wt.w5;
+            out.hess[(i1 + 1) * nw + i1 + 1] += 2.0 * wt.w6;
+            let gj = &mut out.gjac;
+            gj[o * nw + V] = 1.0;
+            gj[(o + 1) * nw + SOC] = 1.0;
+            gj[(o + 2) * nw + D] = 1.0;
+            gj[(o + 2) * nw + i1] = 1.0;
+            gj[(o + 3) * nw + D] = 1.0;
+            gj[(o + 3) * nw + V] = inst.car_following.h_min;
+            gj[(o + 3) * nw + i1 + 1] = -1.0;
+            gj[(o + 4) * nw + D] = 1.0;
+            gj[(o + 5) * nw + i1] = 1.0;
+            gj[(o + 6) * nw + i1 + 1] = 1.0;
+        }
+        if k == n {
+            let cf = &inst.car_following;
+            let gap = inst.lead.d[n] - w[D] - cf.h_head * inst.lead.v[n] - cf.d_min;
+            out.grad[D] += -2.0 * wt.w3 * gap;
+            out.grad[V] += 2.0 * wt.w4 * (w[V] - inst.lead.v[n]);
+            out.hess[D * nw + D] += 2.0 * wt.w3;
+            out.hess[V * nw + V] += 2.0 * wt.w4;
+        }
+        Ok(())
+    }
+}

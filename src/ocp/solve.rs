@@ -1,0 +1,467 @@
+//! Solving an instance: initial guess, the same-sign strategy, warm starts
+//! and the `ecodrive-ocp-solution/1` document.
+
+use super::instance::{OcpInstance, Trajectory};
+use super::problem::{EcoOcp, SignPattern, BRAKE_UNIT, TORQUE_UNIT};
+use crate::solver::{self, Options, SolveResult, Status, WarmStart};
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+/// Format tag of a solution document.
+pub const SOLUTION_FORMAT: &str = "ecodrive-ocp-solution/1";
+
+/// A solution document, `ecodrive-ocp-solution/1`.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct OcpSolution {
+    /// Always `ecodrive-ocp-solution/1`.
+    pub format: String,
+    /// `optimal`, `acceptable`, `max_iterations`, `max_time`, `infeasible`
+    /// or `numerical_failure`.
+    pub status: String,
+    /// Objective `J` evaluated on the returned trajectories.
+    pub objective: f64,
+    /// Total interior-point iterations (all phases).
+    pub iterations: usize,
+    /// Solver wall time, s.
+    pub solve_time_s: f64,
+    /// Largest constraint violation (own units) on the returned point.
+    pub max_violation: f64,
+    /// States `[d, v, soc]`, k = 0..n.
+    pub x: Vec<[f64; 3]>,
+    /// Inputs `[t_front, t_rear, f_brake]`, k = 0..n−1.
+    pub u: Vec<[f64; 3]>,
+    /// Slacks `[s1, s2]`, k = 1..n.
+    pub s: Vec<[f64; 2]>,
+}
+
+/// Options of the OCP solve.
+#[derive(Debug, Clone)]
+pub struct SolveOptions {
+    /// Options of the interior-point solver (per phase).
+    pub ipm: Options,
+    /// Maximum refinement rounds of the same-sign pattern.
+    pub refine_rounds: usize,
+    /// Overall wall-time budget, s.
+    pub max_time_s: f64,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        Self {
+            ipm: Options::default(),
+            refine_rounds: 3,
+            max_time_s: 10.0,
+        }
+    }
+}
+
+/// A primal–dual point of the internal formulation (for warm starts).
+#[derive(Debug, Clone)]
+pub struct PrimalDual {
+    /// Stage variables in internal units.
+    pub w: Vec<Vec<f64>>,
+    /// Dynamics multipliers.
+    pub lam: Vec<Vec<f64>>,
+    /// Lower-side row multipliers.
+    pub z_lo: Vec<Vec<f64>>,
+    /// Upper-side row multipliers.
+    pub z_hi: Vec<Vec<f64>>,
+}
+
+/// Result of an OCP solve.
+#[derive(Debug, Clone)]
+pub struct OcpResult {
+    /// Final status.
+    pub status: Status,
+    /// Returned trajectory in the format's units.
+    pub traj: Trajectory,
+    /// Objective evaluated on `traj` by the instance evaluator.
+    pub objective: f64,
+    /// Max violation evaluated on `traj` by the instance evaluator.
+    pub max_violation: f64,
+    /// Total iterations over all phases.
+    pub iterations: usize,
+    /// Number of interior-point solves (phases).
+    pub phases: usize,
+    /// Wall time, s.
+    pub solve_time_s: f64,
+    /// Primal–dual point for warm-starting the next solve.
+    pub primal_dual: PrimalDual,
+    /// The sign pattern used (k = 0..n−1).
+    pub pattern: Vec<SignPattern>,
+}
+
+impl OcpResult {
+    /// The solution document.
+    pub fn to_solution(&self) -> OcpSolution {
+        OcpSolution {
+            format: SOLUTION_FORMAT.to_string(),
+            status: self.status.as_str().to_string(),
+            objective: self.objective,
+            iterations: self.iterations,
+            solve_time_s: self.solve_time_s,
+            max_violation: self.max_violation,
+            x: self.traj.x.clone(),
+            u: self.traj.u.clone(),
+            s: self.traj.s.clone(),
+        }
+    }
+}
+
+/// Simple car-following rollout used as the cold-start primal guess
+/// (dynamically consistent; torque rates and envelopes respected).
+pub fn initial_guess(inst: &OcpInstance) -> Vec<Vec<f64>> {
+    let n = inst.n();
+    let dt = inst.horizon.dt;
+    let veh = &inst.vehicle;
+    let cf = &inst.car_following;
+    let rate = inst.limits.torque_rate_max * dt;
+    let mut w = Vec::with_capacity(n + 1);
+    let (mut d, mut v, mut soc) = (inst.initial.d, inst.initial.v, inst.initial.soc);
+    let (mut tfp, mut trp) = (inst.initial.t_front, inst.initial.t_rear);
+    for k in 0..=n {
+        let mut wk = vec![d / 1.0, v, soc, tfp / TORQUE_UNIT, trp / TORQUE_UNIT];
+        let s1 = (inst.lead.d[k] - cf.d_max - d).max(0.0);
+        let s2 = (d - (inst.lead.d[k] - cf.d_min - cf.h_min * v)).max(0.0);
+        if k == n {
+            wk.extend_from_slice(&[s1, s2]);
+            w.push(wk);
+            break;
+        }
+        // desired acceleration: track the terminal-gap set point
+        let gap = inst.lead.d[k] - d;
+        let want = cf.d_min + cf.h_head * inst.lead.v[k];
+        let mut a_des = 0.1 * (gap - want) + 0.5 * (inst.lead.v[k] - v);
+        a_des = a_des.clamp(inst.limits.a_min.max(-2.0), inst.limits.a_max.min(1.5));
+        if let Some(pu) = &inst.position_upper {
+            // brake for the nearest upcoming upper bound within the horizon
+            for (j, p) in pu.iter().enumerate().skip(k + 1) {
+                if let Some(p) = p {
+                    let dist = p - d - 1.0;
+                    let need = if dist > 0.1 {
+                        -v * v / (2.0 * dist)
+                    } else {
+                        -3.0
+                    };
+                    if need < a_des && (j - k) as f64 * dt * v > dist - 5.0 {
+                        a_des = need.max(inst.limits.a_min);
+                    }
+                    break;
+                }
+            }
+        }
+        let resist = inst.accel(k, v, 0.0, 0.0, 0.0);
+        let f_need = veh.mass * (a_des - resist);
+        let t_need = f_need / veh.ratio;
+        let om = veh.ratio * v;
+        let ef = &inst.motors.front.envelope;
+        let er = &inst.motors.rear.envelope;
+        let mut tf = (0.5 * t_need).clamp(ef.t_min_at(om).0, ef.t_max_at(om).0);
+        let mut tr = (t_need - tf).clamp(er.t_min_at(om).0, er.t_max_at(om).0);
+        tf = tf.clamp(tfp - rate, tfp + rate);
+        tr = tr.clamp(trp - rate, trp + rate);
+        let mut fb = 0.0;
+        let t_have = tf + tr;
+        if t_need < t_have && t_need < 0.0 {
+            fb = ((t_have - t_need) * veh.ratio).min(inst.limits.f_brake_max);
+        }
+        // keep the power within the battery limits
+        let mut p = inst.battery_power(v, tf, tr);
+        let mut shrink = 0;
+        while (p > inst.battery.p_max || p < inst.battery.p_min) && shrink < 30 {
+            tf *= 0.8;
+            tr *= 0.8;
+            p = inst.battery_power(v, tf, tr);
+            shrink += 1;
+        }
+        if k >= 1 {
+            wk.extend_from_slice(&[tf / TORQUE_UNIT, tr / TORQUE_UNIT, fb / BRAKE_UNIT, s1, s2]);
+        } else {
+            wk.extend_from_slice(&[tf / TORQUE_UNIT, tr / TORQUE_UNIT, fb / BRAKE_UNIT]);
+        }
+        w.push(wk);
+        let a = inst.accel(k, v, tf, tr, fb);
+        let cur = inst.battery_current(p);
+        d += dt * v;
+        v = (v + dt * a).max(0.0);
+        soc -= dt * cur / inst.battery.capacity_as;
+        if !soc.is_finite() {
+            soc = inst.initial.soc;
+        }
+        tfp = tf;
+        trp = tr;
+    }
+    w
+}
+
+/// Convert internal stage variables to a trajectory in format units.
+pub fn to_trajectory(inst: &OcpInstance, w: &[Vec<f64>]) -> Trajectory {
+    let n = inst.n();
+    let mut t = Trajectory {
+        x: Vec::with_capacity(n + 1),
+        u: Vec::with_capacity(n),
+        s: Vec::with_capacity(n),
+    };
+    for (k, wk) in w.iter().enumerate() {
+        t.x.push([wk[0], wk[1], wk[2]]);
+        if k < n {
+            t.u.push([wk[5] * TORQUE_UNIT, wk[6] * TORQUE_UNIT, wk[7] * BRAKE_UNIT]);
+        }
+        if k >= 1 {
+            let i = if k < n { 8 } else { 5 };
+            t.s.push([wk[i], wk[i + 1]]);
+        }
+    }
+    t
+}
+
+fn pattern_from(w: &[Vec<f64>], n: usize) -> Vec<SignPattern> {
+    (0..n)
+        .map(|k| {
+            if w[k][5] + w[k][6] >= 0.0 {
+                SignPattern::Positive
+            } else {
+                SignPattern::Negative
+            }
+        })
+        .collect()
+}
+
+/// Project the torques of stage variables onto a sign pattern.
+fn project(w: &mut [Vec<f64>], pattern: &[SignPattern]) {
+    for (k, p) in pattern.iter().enumerate() {
+        for j in [5, 6] {
+            match p {
+                SignPattern::Positive => w[k][j] = w[k][j].max(0.0),
+                SignPattern::Negative => w[k][j] = w[k][j].min(0.0),
+                SignPattern::Free => {}
+            }
+        }
+    }
+}
+
+struct Runner<'a> {
+    inst: &'a OcpInstance,
+    opts: &'a SolveOptions,
+    t0: Instant,
+    iterations: usize,
+    phases: usize,
+}
+
+impl Runner<'_> {
+    fn run(&mut self, pattern: &[SignPattern], start: &WarmStart) -> SolveResult {
+        let mut prob = EcoOcp::new(self.inst);
+        prob.pattern = pattern.to_vec();
+        let mut o = self.opts.ipm.clone();
+        o.max_time_s = (self.opts.max_time_s - self.t0.elapsed().as_secs_f64()).max(1e-3);
+        let r = solver::solve(&prob, &o, start);
+        self.iterations += r.iterations;
+        self.phases += 1;
+        r
+    }
+}
+
+fn warm_from(r: &SolveResult, mu: f64) -> WarmStart {
+    WarmStart {
+        w: r.w.clone(),
+        lam: Some(r.lam.clone()),
+        z_lo: Some(r.z_lo.clone()),
+        z_hi: Some(r.z_hi.clone()),
+        mu: Some(mu),
+    }
+}
+
+/// Stages whose torques both sit at zero while the sign-row multipliers
+/// push across into the other quadrant (a first-order descent direction of
+/// the same-sign problem exists there).
+fn flip_candidates(r: &SolveResult, pattern: &[SignPattern]) -> Vec<usize> {
+    let mut out = Vec::new();
+    for (k, p) in pattern.iter().enumerate() {
+        let (tf, tr) = (r.w[k][5], r.w[k][6]);
+        if tf.abs() > 1e-5 || tr.abs() > 1e-5 {
+            continue;
+        }
+        // rows 9 and 10 are the sign rows
+        let push = match p {
+            SignPattern::Positive => r.z_lo[k][9].max(r.z_lo[k][10]),
+            SignPattern::Negative => r.z_hi[k][9].max(r.z_hi[k][10]),
+            SignPattern::Free => 0.0,
+        };
+        if push > 1e-6 {
+            out.push(k);
+        }
+    }
+    out
+}
+
+fn better(a: &SolveResult, b: &SolveResult) -> bool {
+    // is `a` better than `b`?
+    let ok_a = a.status.is_success();
+    let ok_b = b.status.is_success();
+    if ok_a != ok_b {
+        return ok_a;
+    }
+    if ok_a {
+        a.objective < b.objective
+    } else {
+        a.primal_inf < b.primal_inf
+    }
+}
+
+/// Solve an instance. With `warm = Some(..)` (a previous solution shifted
+/// to this instance), the same-sign pattern is taken from the warm start;
+/// otherwise a relaxed solve (without `T_f·T_r ≥ 0`) chooses it. See
+/// `docs/SOLVER.md` for the strategy.
+pub fn solve_instance(
+    inst: &OcpInstance,
+    opts: &SolveOptions,
+    warm: Option<&PrimalDual>,
+) -> OcpResult {
+    let t0 = Instant::now();
+    let n = inst.n();
+    let mut runner = Runner {
+        inst,
+        opts,
+        t0,
+        iterations: 0,
+        phases: 0,
+    };
+    let free = vec![SignPattern::Free; n];
+    let (mut res, mut pattern) = match warm {
+        Some(pd) => {
+            let start = WarmStart {
+                w: pd.w.clone(),
+                lam: Some(pd.lam.clone()),
+                z_lo: Some(pd.z_lo.clone()),
+                z_hi: Some(pd.z_hi.clone()),
+                mu: Some(1e-4),
+            };
+            if inst.options.same_sign_torques {
+                let pattern = pattern_from(&pd.w, n);
+                let mut start = start;
+                project(&mut start.w, &pattern);
+                (runner.run(&pattern, &start), pattern)
+            } else {
+                (runner.run(&free, &start), free.clone())
+            }
+        }
+        None => {
+            let start = WarmStart {
+                w: initial_guess(inst),
+                ..Default::default()
+            };
+            let relaxed = runner.run(&free, &start);
+            if inst.options.same_sign_torques {
+                let pattern = pattern_from(&relaxed.w, n);
+                let mut ws = warm_from(&relaxed, 1e-4);
+                project(&mut ws.w, &pattern);
+                let r = runner.run(&pattern, &ws);
+                (r, pattern)
+            } else {
+                (relaxed, free.clone())
+            }
+        }
+    };
+    if inst.options.same_sign_torques {
+        for _ in 0..opts.refine_rounds {
+            if t0.elapsed().as_secs_f64() > opts.max_time_s {
+                break;
+            }
+            let flips = flip_candidates(&res, &pattern);
+            if flips.is_empty() {
+                break;
+            }
+            let mut p2 = pattern.clone();
+            for &k in &flips {
+                p2[k] = match p2[k] {
+                    SignPattern::Positive => SignPattern::Negative,
+                    SignPattern::Negative => SignPattern::Positive,
+                    SignPattern::Free => SignPattern::Free,
+                };
+            }
+            let ws = warm_from(&res, 1e-4);
+            let r2 = runner.run(&p2, &ws);
+            if better(&r2, &res) {
+                res = r2;
+                pattern = p2;
+            } else {
+                break;
+            }
+        }
+    }
+    let traj = to_trajectory(inst, &res.w);
+    let ev = inst.evaluate(&traj);
+    OcpResult {
+        status: res.status,
+        traj,
+        objective: ev.objective,
+        max_violation: ev.max_violation,
+        iterations: runner.iterations,
+        phases: runner.phases,
+        solve_time_s: t0.elapsed().as_secs_f64(),
+        primal_dual: PrimalDual {
+            w: res.w,
+            lam: res.lam,
+            z_lo: res.z_lo,
+            z_hi: res.z_hi,
+        },
+        pattern,
+    }
+}
+
+/// Shift a primal–dual point by `steps` stages for the next MPC update
+/// (the tail repeats the last stage; slack entries are kept per stage).
+pub fn shift(pd: &PrimalDual, steps: usize) -> PrimalDual {
+    fn sh(v: &[Vec<f64>], steps: usize) -> Vec<Vec<f64>> {
+        let n = v.len() - 1;
+        (0..=n)
+            .map(|k| {
+                let src = (k + steps).min(n);
+                let mut out = v[k].clone();
+                let len = out.len().min(v[src].len());
+                // stage n has a different layout: only copy the state part there
+                let copy = if (k == n) != (src == n) {
+                    len.min(5)
+                } else {
+                    len
+                };
+                out[..copy].copy_from_slice(&v[src][..copy]);
+                if k == n && src != n {
+                    // keep the slacks at their own stage position
+                }
+                out
+            })
+            .collect()
+    }
+    PrimalDual {
+        w: sh(&pd.w, steps),
+        lam: sh(&pd.lam, steps),
+        z_lo: sh_rows(&pd.z_lo, steps),
+        z_hi: sh_rows(&pd.z_hi, steps),
+    }
+}
+
+fn sh_rows(v: &[Vec<f64>], steps: usize) -> Vec<Vec<f64>> {
+    let n = v.len() - 1;
+    (0..=n)
+        .map(|k| {
+            let src = (k + steps).min(n.saturating_sub(1).max(1));
+            let mut out = v[k].clone();
+            if k == 0 || k == n {
+                // stage 0 has control rows only, stage n state rows only:
+                // take the matching part of an interior stage.
+                if k == 0 {
+                    let m = out.len().min(v[src].len());
+                    out[..m].copy_from_slice(&v[src][..m]);
+                } else {
+                    let src_rows = &v[src];
+                    let off = src_rows.len() - out.len();
+                    out.copy_from_slice(&src_rows[off..]);
+                }
+            } else {
+                out.copy_from_slice(&v[src]);
+            }
+            out
+        })
+        .collect()
+}
