@@ -8,7 +8,7 @@
 //! - `u_0 = (T_f, T_r, F_b)`, `u_k = (T_f, T_r, F_b, s1_k, s2_k)` for
 //!   k = 1..n−1, `u_n = (s1_n, s2_n)`.
 
-use super::instance::OcpInstance;
+use super::instance::{MotorPoly, OcpInstance, PolyKind, PowerDerivs};
 use crate::solver::{EvalError, OcpProblem, StageDerivs, StageDims, StageValues};
 
 /// Internal torque unit, N·m.
@@ -41,6 +41,104 @@ const TF: usize = 5;
 const TR: usize = 6;
 const FB: usize = 7;
 
+/// A motor polynomial prepared for fast evaluation.
+#[derive(Debug, Clone)]
+struct CPoly {
+    terms: Vec<(usize, usize, f64)>,
+    amax: usize,
+    bmax: usize,
+    inv_ws: f64,
+    inv_ts: f64,
+    loss: bool,
+}
+
+const MAXP: usize = 24;
+
+impl CPoly {
+    fn new(p: &MotorPoly) -> Self {
+        let terms: Vec<(usize, usize, f64)> = p
+            .terms
+            .iter()
+            .map(|t| (t[0] as usize, t[1] as usize, t[2]))
+            .collect();
+        CPoly {
+            amax: terms.iter().map(|t| t.0).max().unwrap_or(0),
+            bmax: terms.iter().map(|t| t.1).max().unwrap_or(0),
+            terms,
+            inv_ws: 1.0 / p.omega_scale,
+            inv_ts: 1.0 / p.torque_scale,
+            loss: p.kind == PolyKind::Loss,
+        }
+    }
+
+    fn powers(&self, om: f64, t: f64) -> ([f64; MAXP], [f64; MAXP]) {
+        let y = om * self.inv_ws;
+        let z = t * self.inv_ts;
+        let mut yp = [1.0f64; MAXP];
+        let mut zp = [1.0f64; MAXP];
+        for i in 1..=self.amax {
+            yp[i] = yp[i - 1] * y;
+        }
+        for i in 1..=self.bmax {
+            zp[i] = zp[i - 1] * z;
+        }
+        (yp, zp)
+    }
+
+    fn value(&self, om: f64, t: f64) -> f64 {
+        let (yp, zp) = self.powers(om, t);
+        let mut p = 0.0;
+        for &(a, b, c) in &self.terms {
+            p += c * yp[a] * zp[b];
+        }
+        if self.loss {
+            p += om * t;
+        }
+        p
+    }
+
+    fn derivs(&self, om: f64, t: f64) -> PowerDerivs {
+        let (yp, zp) = self.powers(om, t);
+        let (mut p, mut py, mut pz, mut pyy, mut pyz, mut pzz) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        for &(a, b, c) in &self.terms {
+            let af = a as f64;
+            let bf = b as f64;
+            p += c * yp[a] * zp[b];
+            if a >= 1 {
+                py += c * af * yp[a - 1] * zp[b];
+                if a >= 2 {
+                    pyy += c * af * (af - 1.0) * yp[a - 2] * zp[b];
+                }
+                if b >= 1 {
+                    pyz += c * af * bf * yp[a - 1] * zp[b - 1];
+                }
+            }
+            if b >= 1 {
+                pz += c * bf * yp[a] * zp[b - 1];
+                if b >= 2 {
+                    pzz += c * bf * (bf - 1.0) * yp[a] * zp[b - 2];
+                }
+            }
+        }
+        let (sw, st) = (self.inv_ws, self.inv_ts);
+        let mut d = PowerDerivs {
+            p,
+            p_w: py * sw,
+            p_t: pz * st,
+            p_ww: pyy * sw * sw,
+            p_wt: pyz * sw * st,
+            p_tt: pzz * st * st,
+        };
+        if self.loss {
+            d.p += om * t;
+            d.p_w += t;
+            d.p_t += om;
+            d.p_wt += 1.0;
+        }
+        d
+    }
+}
+
 /// The eco-driving OCP as a stage-wise problem with a per-stage sign
 /// pattern.
 #[derive(Debug, Clone)]
@@ -49,6 +147,7 @@ pub struct EcoOcp<'a> {
     pub inst: &'a OcpInstance,
     /// Sign pattern for k = 0..n−1.
     pub pattern: Vec<SignPattern>,
+    polys: [CPoly; 2],
 }
 
 struct Kin {
@@ -66,6 +165,10 @@ impl<'a> EcoOcp<'a> {
         Self {
             inst,
             pattern: vec![SignPattern::Free; inst.n()],
+            polys: [
+                CPoly::new(&inst.motors.front.poly),
+                CPoly::new(&inst.motors.rear.poly),
+            ],
         }
     }
 
@@ -100,15 +203,12 @@ impl<'a> EcoOcp<'a> {
             / veh.mass;
         let om = veh.ratio * v;
         let (pf, pr) = if second {
-            (
-                inst.motors.front.poly.power_derivs(om, tf),
-                inst.motors.rear.poly.power_derivs(om, tr),
-            )
+            (self.polys[0].derivs(om, tf), self.polys[1].derivs(om, tr))
         } else {
-            let mut a = crate::ocp::instance::PowerDerivs::default();
+            let mut a = PowerDerivs::default();
             let mut b = a;
-            a.p = inst.motors.front.poly.power(om, tf);
-            b.p = inst.motors.rear.poly.power(om, tr);
+            a.p = self.polys[0].value(om, tf);
+            b.p = self.polys[1].value(om, tr);
             (a, b)
         };
         let r = veh.ratio;

@@ -42,9 +42,12 @@ pub struct Solver {
     nu_g: Vec<Vec<f64>>,
     scratch_a: Vec<f64>,
     scratch_b: Vec<f64>,
+    scratch_c: Vec<f64>,
     scratch_v: Vec<f64>,
     scratch_v2: Vec<f64>,
     best_w: Vec<Vec<f64>>,
+    lam_tmp: Vec<f64>,
+    obj_scale: f64,
 }
 
 fn alloc(sizes: impl Iterator<Item = usize>) -> Vec<Vec<f64>> {
@@ -134,30 +137,43 @@ impl Solver {
             nu_g: ng(),
             scratch_a: vec![0.0; maxn * maxn],
             scratch_b: vec![0.0; maxn * maxn],
+            scratch_c: vec![0.0; maxn * maxn],
             scratch_v: vec![0.0; maxn],
             scratch_v2: vec![0.0; maxn],
             best_w: nw(),
+            lam_tmp: vec![0.0; maxn],
+            obj_scale: 1.0,
             dims,
         }
     }
 
     fn eval_all_derivs<P: OcpProblem>(&mut self, prob: &P) -> bool {
+        let inv = 1.0 / self.obj_scale;
+        let sc = self.obj_scale;
         for k in 0..=self.nn {
             for i in 0..self.dims[k].ng {
-                self.nu_g[k][i] = self.zu[k][i] - self.zl[k][i];
+                self.nu_g[k][i] = (self.zu[k][i] - self.zl[k][i]) * inv;
             }
-            let empty: [f64; 0] = [];
-            let lam_next: &[f64] = if k < self.nn {
-                &self.lam[k + 1]
-            } else {
-                &empty
-            };
+            let nx1 = if k < self.nn { self.dims[k + 1].nx } else { 0 };
+            for i in 0..nx1 {
+                self.lam_tmp[i] = self.lam[k + 1][i] * inv;
+            }
             if prob
-                .eval_derivs(k, &self.w[k], lam_next, &self.nu_g[k], &mut self.der[k])
+                .eval_derivs(
+                    k,
+                    &self.w[k],
+                    &self.lam_tmp[..nx1],
+                    &self.nu_g[k],
+                    &mut self.der[k],
+                )
                 .is_err()
             {
                 return false;
             }
+            let d = &mut self.der[k];
+            d.val.cost *= sc;
+            d.grad.iter_mut().for_each(|v| *v *= sc);
+            d.hess.iter_mut().for_each(|v| *v *= sc);
             if !all_finite(&self.der[k].grad)
                 || !all_finite(&self.der[k].hess)
                 || !self.der[k].val.cost.is_finite()
@@ -169,7 +185,7 @@ impl Solver {
     }
 
     /// Residuals and merit of the current (`trial == false`) or trial point.
-    fn theta_phi(&self, trial: bool, mu: f64) -> (f64, f64, f64) {
+    fn theta_phi(&self, trial: bool) -> (f64, f64, f64, f64) {
         let (w, sl, su) = if trial {
             (&self.wt, &self.slt, &self.sut)
         } else {
@@ -177,6 +193,7 @@ impl Solver {
         };
         let mut theta = 0.0;
         let mut phi = 0.0;
+        let mut lnsum = 0.0;
         let mut viol = 0.0f64;
         for k in 0..=self.nn {
             let v = if trial {
@@ -197,25 +214,26 @@ impl Solver {
                 let g = v.g[i];
                 if self.lo[k][i].is_finite() {
                     theta += (g - self.lo[k][i] - sl[k][i]).abs();
-                    phi -= mu * sl[k][i].ln();
+                    lnsum += sl[k][i].ln();
                     viol = viol.max(self.lo[k][i] - g);
                 }
                 if self.hi[k][i].is_finite() {
                     theta += (self.hi[k][i] - g - su[k][i]).abs();
-                    phi -= mu * su[k][i].ln();
+                    lnsum += su[k][i].ln();
                     viol = viol.max(g - self.hi[k][i]);
                 }
             }
         }
-        (theta, phi, viol)
+        (theta, phi, lnsum, viol)
     }
 
     /// Optimality errors: (dual, primal, compl(μ), compl(0), s_d, s_c).
-    fn errors(&self, mu: f64) -> (f64, f64, f64, f64, f64, f64) {
+    fn errors(&self, mu: f64) -> (f64, f64, f64, f64, f64, f64, f64) {
         let mut dual = 0.0f64;
         let mut primal = 0.0f64;
         let mut cmu = 0.0f64;
         let mut c0 = 0.0f64;
+        let mut cmin = f64::INFINITY;
         let mut sum_mult = 0.0;
         let mut cnt_mult = 0usize;
         let mut sum_z = 0.0;
@@ -255,6 +273,7 @@ impl Solver {
                     let c = self.sl[k][i] * self.zl[k][i];
                     cmu = cmu.max((c - mu).abs());
                     c0 = c0.max(c);
+                    cmin = cmin.min(c);
                     sum_z += self.zl[k][i];
                     cnt_z += 1;
                 }
@@ -263,6 +282,7 @@ impl Solver {
                     let c = self.su[k][i] * self.zu[k][i];
                     cmu = cmu.max((c - mu).abs());
                     c0 = c0.max(c);
+                    cmin = cmin.min(c);
                     sum_z += self.zu[k][i];
                     cnt_z += 1;
                 }
@@ -271,7 +291,7 @@ impl Solver {
         let smax = 100.0;
         let sd = ((sum_mult + sum_z) / ((cnt_mult + cnt_z).max(1) as f64)).max(smax) / smax;
         let sc = (sum_z / (cnt_z.max(1) as f64)).max(smax) / smax;
-        (dual, primal, cmu, c0, sd, sc)
+        (dual, primal, cmu, c0, sd, sc, cmin)
     }
 
     /// Build the barrier-condensed stage QPs.
@@ -352,24 +372,39 @@ impl Solver {
                 let nx1 = self.dims[k + 1].nx;
                 let p1 = &self.pm[k + 1];
                 let fj = &self.der[k].fjac;
-                // PF = P' · [A B]  (nx1 × n) in scratch_b
+                // PF = P' · [A B]  (nx1 × n) in scratch_b, skipping zeros of F
                 let pf = &mut self.scratch_b[..nx1 * n];
-                for i in 0..nx1 {
-                    for j in 0..n {
-                        let mut s = 0.0;
-                        for l in 0..nx1 {
-                            s += p1[i * nx1 + l] * fj[l * n + j];
+                pf.iter_mut().for_each(|v| *v = 0.0);
+                for l in 0..nx1 {
+                    let frow = &fj[l * n..(l + 1) * n];
+                    for (j, &f) in frow.iter().enumerate() {
+                        if f == 0.0 {
+                            continue;
                         }
-                        pf[i * n + j] = s;
+                        for i in 0..nx1 {
+                            pf[i * n + j] += p1[i * nx1 + l] * f;
+                        }
                     }
                 }
-                // [A B]' PF: blocks added to Qbar, Sbar, Rbar
+                // H += Fᵀ·PF (lower triangle by rows), then scatter into Qbar/Sbar/Rbar
+                let fpf = &mut self.scratch_c[..n * n];
+                fpf.iter_mut().for_each(|v| *v = 0.0);
+                for l in 0..nx1 {
+                    let frow = &fj[l * n..(l + 1) * n];
+                    let prow = &pf[l * n..(l + 1) * n];
+                    for (i, &f) in frow.iter().enumerate() {
+                        if f == 0.0 {
+                            continue;
+                        }
+                        let dst = &mut fpf[i * n..i * n + i + 1];
+                        for (d, &pv) in dst.iter_mut().zip(prow.iter()) {
+                            *d += f * pv;
+                        }
+                    }
+                }
                 for i in 0..n {
                     for j in 0..=i {
-                        let mut s = 0.0;
-                        for l in 0..nx1 {
-                            s += fj[l * n + i] * pf[l * n + j];
-                        }
+                        let s = fpf[i * n + j];
                         if i < nx {
                             qbar[i * nx + j] += s;
                             if j != i {
@@ -586,6 +621,7 @@ impl Solver {
             if prob.eval_values(k, &self.wt[k], &mut self.valt[k]).is_err() {
                 return false;
             }
+            self.valt[k].cost *= self.obj_scale;
             let v = &self.valt[k];
             if !v.cost.is_finite() || !all_finite(&v.f) || !all_finite(&v.g) {
                 return false;
@@ -667,11 +703,46 @@ impl Solver {
         if !ok {
             return self.finish(prob, Status::NumericalFailure, 0, mu, t0, false);
         }
-        let push = opts.bound_push;
+        // gradient-based objective scaling (as IPOPT): max |∇f| ≤ 100
+        self.obj_scale = 1.0;
+        let mut gmax = 0.0f64;
+        for k in 0..=nn {
+            let nx1 = if k < nn { self.dims[k + 1].nx } else { 0 };
+            let zeros_l = vec![0.0; nx1];
+            let zeros_g = vec![0.0; self.dims[k].ng];
+            if prob
+                .eval_derivs(k, &self.w[k], &zeros_l, &zeros_g, &mut self.der[k])
+                .is_err()
+            {
+                return self.finish(prob, Status::NumericalFailure, 0, mu, t0, false);
+            }
+            let j0 = if k == 0 { self.dims[0].nx } else { 0 };
+            for &g in &self.der[k].grad[j0..] {
+                gmax = gmax.max(g.abs());
+            }
+        }
+        if gmax.is_finite() && gmax > 100.0 {
+            self.obj_scale = 100.0 / gmax;
+        }
+        let sc = self.obj_scale;
+        for k in 0..=nn {
+            self.lam[k].iter_mut().for_each(|v| *v *= sc);
+        }
+        let push = if warm {
+            opts.bound_push.min(1e-3)
+        } else {
+            opts.bound_push
+        };
         for k in 0..=nn {
             for i in 0..self.dims[k].ng {
                 let g = self.der[k].val.g[i];
                 let (lo, hi) = (self.lo[k][i], self.hi[k][i]);
+                let range = hi - lo;
+                let push = if range.is_finite() {
+                    push.min(0.5 * range).max(1e-8)
+                } else {
+                    push
+                };
                 self.sl[k][i] = if lo.is_finite() {
                     (g - lo).max(push)
                 } else {
@@ -696,7 +767,7 @@ impl Solver {
                     .copied();
                 self.zl[k][i] = if lo.is_finite() {
                     match zl0 {
-                        Some(z) if warm => z.max(mu / self.sl[k][i] * 1e-2).max(1e-12),
+                        Some(z) if warm => (z * sc).max(mu / self.sl[k][i] * 1e-2).max(1e-12),
                         _ => mu / self.sl[k][i],
                     }
                 } else {
@@ -704,7 +775,7 @@ impl Solver {
                 };
                 self.zu[k][i] = if hi.is_finite() {
                     match zu0 {
-                        Some(z) if warm => z.max(mu / self.su[k][i] * 1e-2).max(1e-12),
+                        Some(z) if warm => (z * sc).max(mu / self.su[k][i] * 1e-2).max(1e-12),
                         _ => mu / self.su[k][i],
                     }
                 } else {
@@ -733,8 +804,8 @@ impl Solver {
                 status = Status::NumericalFailure;
                 break;
             }
-            let (dual, primal, cmu, c0, sd, sc) = self.errors(mu);
-            let (theta, phi, viol) = self.theta_phi(false, mu);
+            let (dual, primal, cmu, c0, sd, sc, cmin) = self.errors(mu);
+            let (theta, cost_now, lnsum_now, viol) = self.theta_phi(false);
             if iter == 0 {
                 theta_max = 1e4 * theta.max(1.0);
                 theta_min = 1e-4 * theta.max(1.0);
@@ -751,6 +822,9 @@ impl Solver {
                 }
             }
             let e0 = (dual / sd).max(primal).max(c0 / sc);
+            if std::env::var_os("ECODRIVE_TRACE").is_some() {
+                eprintln!("TRACE it {iter} mu {mu:.1e} sc {:.1e} obj {cost_now:.6e} theta {theta:.2e} dual {dual:.2e} primal {primal:.2e} c0 {c0:.2e} viol {viol:.2e} sd {sd:.1e} dl {delta_last:.1e}", self.obj_scale);
+            }
             if e0 <= opts.tol && primal <= opts.constr_viol_tol.max(opts.tol) {
                 status = Status::Optimal;
                 break;
@@ -780,7 +854,7 @@ impl Solver {
                 };
                 break;
             }
-            if stall > 40 && viol > 1e-4 && iter > 60 {
+            if stall > 50 && viol > 1e-4 && iter > 100 {
                 status = Status::Infeasible;
                 break;
             }
@@ -799,17 +873,16 @@ impl Solver {
                 }
                 mu = new_mu;
                 changed = true;
-                let (_, _, cmu2, _, _, _) = self.errors(mu);
+                let cmu2 = if cmin.is_finite() {
+                    (c0 - mu).max(mu - cmin)
+                } else {
+                    0.0
+                };
                 emu = (dual / sd).max(primal).max(cmu2 / sc);
             }
-            let (theta, phi) = if changed {
+            if changed {
                 filter.entries.clear();
-                let (t, p, _) = self.theta_phi(false, mu);
-                (t, p)
-            } else {
-                (theta, phi)
-            };
-            let _ = phi;
+            }
             // Newton step with inertia correction
             self.condense(mu);
             let mut delta = 0.0;
@@ -833,7 +906,6 @@ impl Solver {
                 status = Status::NumericalFailure;
                 break;
             }
-            let _ = delta;
             self.solve_rhs();
             self.slack_steps(mu);
             let tau = (1.0 - mu).max(0.99);
@@ -854,14 +926,15 @@ impl Solver {
                     }
                 }
             }
-            let (_, phi_now, _) = self.theta_phi(false, mu);
+            let phi_now = cost_now - mu * lnsum_now;
             let mut alpha = amax;
             let mut accepted = false;
             let mut best_alpha = None;
             let mut best_theta = f64::INFINITY;
             for _ in 0..30 {
                 if self.set_trial(prob, alpha) {
-                    let (tt, pt, _) = self.theta_phi(true, mu);
+                    let (tt, ct, lt, _) = self.theta_phi(true);
+                    let pt = ct - mu * lt;
                     if tt < best_theta {
                         best_theta = tt;
                         best_alpha = Some(alpha);
@@ -923,6 +996,11 @@ impl Solver {
             } else {
                 ls_fail = 0;
             }
+            if std::env::var_os("ECODRIVE_TRACE").is_some() {
+                eprintln!(
+                    "TRACE   alpha {alpha:.2e} amax {amax:.2e} az {az:.2e} delta {delta:.1e}"
+                );
+            }
             self.accept_trial(alpha, az, mu);
             iter += 1;
         }
@@ -944,7 +1022,7 @@ impl Solver {
         } else {
             self.w.clone()
         };
-        let (dual, primal, _, c0, _, _) = self.errors(mu);
+        let (dual, primal, _, c0, _, _, _) = self.errors(mu);
         let mut objective = 0.0;
         for (k, wk) in w.iter().enumerate() {
             objective += match prob.eval_values(k, wk, &mut self.valt[k]) {
@@ -961,12 +1039,18 @@ impl Solver {
             compl: c0,
             mu,
             w,
-            lam: self.lam.clone(),
-            z_lo: self.zl.clone(),
-            z_hi: self.zu.clone(),
+            lam: scale_all(&self.lam, 1.0 / self.obj_scale),
+            z_lo: scale_all(&self.zl, 1.0 / self.obj_scale),
+            z_hi: scale_all(&self.zu, 1.0 / self.obj_scale),
             solve_time_s: t0.elapsed().as_secs_f64(),
         }
     }
+}
+
+fn scale_all(v: &[Vec<f64>], s: f64) -> Vec<Vec<f64>> {
+    v.iter()
+        .map(|r| r.iter().map(|x| x * s).collect())
+        .collect()
 }
 
 fn all_finite(v: &[f64]) -> bool {

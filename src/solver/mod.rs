@@ -170,7 +170,7 @@ impl Default for Options {
             max_time_s: 10.0,
             mu_init: 0.1,
             mu_min: 1e-11,
-            bound_push: 1e-2,
+            bound_push: 1.0,
             adaptive_mu: false,
         }
     }
