@@ -414,6 +414,39 @@ impl OcpProblem for EcoOcp<'_> {
         self.values(k, w, out, None)
     }
 
+    fn jacobian_pattern(&self, k: usize) -> Option<Vec<Vec<usize>>> {
+        let n = self.inst.n();
+        let mut rows: Vec<Vec<usize>> = Vec::new();
+        if k < n {
+            rows.extend([
+                vec![V, TF, TR, FB],
+                vec![FB],
+                vec![V, TF],
+                vec![V, TF],
+                vec![V, TR],
+                vec![V, TR],
+                vec![TFP, TF],
+                vec![TRP, TR],
+                vec![V, TF, TR],
+                vec![TF],
+                vec![TR],
+            ]);
+        }
+        if k >= 1 {
+            let i1 = self.s1_index(k);
+            rows.extend([
+                vec![V],
+                vec![SOC],
+                vec![D, i1],
+                vec![D, V, i1 + 1],
+                vec![D],
+                vec![i1],
+                vec![i1 + 1],
+            ]);
+        }
+        Some(rows)
+    }
+
     fn eval_derivs(
         &self,
         k: usize,

@@ -24,20 +24,33 @@ pub fn cholesky(m: &mut [f64], n: usize) -> bool {
     true
 }
 
-/// Solve `L·Lᵀ·x = b` in place (`b` ← x) with the factor from [`cholesky`].
-pub fn chol_solve(l: &[f64], n: usize, b: &mut [f64]) {
+/// Forward substitution `b ← L⁻¹·b` with the factor from [`cholesky`].
+pub fn forward_subst(l: &[f64], n: usize, b: &mut [f64]) {
     for i in 0..n {
+        let row = &l[i * n..i * n + i];
         let mut s = b[i];
-        for k in 0..i {
-            s -= l[i * n + k] * b[k];
+        for (lk, bk) in row.iter().zip(b.iter()) {
+            s -= lk * bk;
         }
         b[i] = s / l[i * n + i];
     }
+}
+
+/// Back substitution `b ← L⁻ᵀ·b` with the factor from [`cholesky`].
+pub fn back_subst(l: &[f64], n: usize, b: &mut [f64]) {
     for i in (0..n).rev() {
         let mut s = b[i];
         for k in i + 1..n {
             s -= l[k * n + i] * b[k];
         }
         b[i] = s / l[i * n + i];
+    }
+}
+
+/// `y += a·x` on equal-length slices.
+#[inline]
+pub fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += a * xi;
     }
 }

@@ -1,57 +1,72 @@
 //! The interior-point iteration with Riccati-based Newton steps.
+//!
+//! Every finite side of a row `lo ≤ g(w) ≤ hi` becomes a *side*
+//! `h = σ·(g − b) ≥ 0` (σ = +1, b = lo for a lower side; σ = −1, b = hi for
+//! an upper side) with a slack `s > 0` (`h − s = 0`, infeasible start
+//! allowed) and a multiplier `z > 0`. Slacks and multipliers are eliminated
+//! stage-locally (barrier condensation), so each Newton step is an
+//! equality-constrained stage-wise QP solved by a Riccati recursion.
 
-use super::dense::{chol_solve, cholesky};
-use super::{
-    OcpProblem, Options, SolveResult, StageDerivs, StageDims, StageValues, Status, WarmStart,
-};
+use super::dense::{axpy, back_subst, cholesky, forward_subst};
+use super::{OcpProblem, Options, SolveResult, StageDerivs, StageValues, Status, WarmStart};
 use std::time::Instant;
 
+#[derive(Debug, Clone)]
+struct Stage {
+    nx: usize,
+    nu: usize,
+    ng: usize,
+    n: usize,
+    nx1: usize,
+    // rows
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    row_ptr: Vec<usize>,
+    row_cols: Vec<usize>,
+    nu_g: Vec<f64>,
+    row_sig: Vec<f64>,
+    row_eta: Vec<f64>,
+    // sides
+    side_row: Vec<usize>,
+    side_sign: Vec<f64>,
+    side_bound: Vec<f64>,
+    s: Vec<f64>,
+    z: Vec<f64>,
+    st: Vec<f64>,
+    ds: Vec<f64>,
+    dz: Vec<f64>,
+    // primal/dual
+    w: Vec<f64>,
+    wt: Vec<f64>,
+    dw: Vec<f64>,
+    lam: Vec<f64>,
+    lam_plus: Vec<f64>,
+    best_w: Vec<f64>,
+    // evaluations
+    der: StageDerivs,
+    valt: StageValues,
+    // Riccati
+    hq: Vec<f64>,
+    q: Vec<f64>,
+    pm: Vec<f64>,
+    pv: Vec<f64>,
+    rl: Vec<f64>,
+    sbar: Vec<f64>,
+    kv: Vec<f64>,
+}
+
 /// Reusable workspace of the solver (all buffers allocated once per
-/// problem shape).
+/// problem shape; a solve does not allocate inside its iteration loop).
 #[derive(Debug, Clone)]
 pub struct Solver {
-    dims: Vec<StageDims>,
     nn: usize,
-    w: Vec<Vec<f64>>,
-    wt: Vec<Vec<f64>>,
-    lam: Vec<Vec<f64>>,
-    lam_plus: Vec<Vec<f64>>,
-    lo: Vec<Vec<f64>>,
-    hi: Vec<Vec<f64>>,
-    sl: Vec<Vec<f64>>,
-    su: Vec<Vec<f64>>,
-    zl: Vec<Vec<f64>>,
-    zu: Vec<Vec<f64>>,
-    slt: Vec<Vec<f64>>,
-    sut: Vec<Vec<f64>>,
-    dsl: Vec<Vec<f64>>,
-    dsu: Vec<Vec<f64>>,
-    dzl: Vec<Vec<f64>>,
-    dzu: Vec<Vec<f64>>,
-    der: Vec<StageDerivs>,
-    valt: Vec<StageValues>,
-    hq: Vec<Vec<f64>>,
-    q: Vec<Vec<f64>>,
-    pm: Vec<Vec<f64>>,
-    pv: Vec<Vec<f64>>,
-    rl: Vec<Vec<f64>>,
-    sbar: Vec<Vec<f64>>,
-    kmat: Vec<Vec<f64>>,
-    kv: Vec<Vec<f64>>,
-    dw: Vec<Vec<f64>>,
-    nu_g: Vec<Vec<f64>>,
-    scratch_a: Vec<f64>,
+    st: Vec<Stage>,
     scratch_b: Vec<f64>,
     scratch_c: Vec<f64>,
     scratch_v: Vec<f64>,
     scratch_v2: Vec<f64>,
-    best_w: Vec<Vec<f64>>,
     lam_tmp: Vec<f64>,
     obj_scale: f64,
-}
-
-fn alloc(sizes: impl Iterator<Item = usize>) -> Vec<Vec<f64>> {
-    sizes.map(|s| vec![0.0; s]).collect()
 }
 
 /// Solve a problem from a starting point (convenience wrapper that builds a
@@ -74,109 +89,150 @@ impl Filter {
     }
 }
 
+struct Errors {
+    dual: f64,
+    primal: f64,
+    c0: f64,
+    cmin: f64,
+    sd: f64,
+    sc: f64,
+}
+
 impl Solver {
     /// Workspace for the shape of `prob`.
     pub fn new<P: OcpProblem>(prob: &P) -> Self {
         let nn = prob.horizon();
-        let dims: Vec<StageDims> = (0..=nn).map(|k| prob.dims(k)).collect();
-        let n = |k: usize| dims[k].nx + dims[k].nu;
-        let nxn = |k: usize| if k < nn { dims[k + 1].nx } else { 0 };
-        let der = (0..=nn)
-            .map(|k| StageDerivs {
-                val: StageValues {
-                    cost: 0.0,
-                    f: vec![0.0; nxn(k)],
-                    g: vec![0.0; dims[k].ng],
-                },
-                grad: vec![0.0; n(k)],
-                fjac: vec![0.0; nxn(k) * n(k)],
-                gjac: vec![0.0; dims[k].ng * n(k)],
-                hess: vec![0.0; n(k) * n(k)],
+        let mut maxn = 0;
+        let st: Vec<Stage> = (0..=nn)
+            .map(|k| {
+                let d = prob.dims(k);
+                let nx1 = if k < nn { prob.dims(k + 1).nx } else { 0 };
+                let n = d.nx + d.nu;
+                maxn = maxn.max(n);
+                let pattern = prob.jacobian_pattern(k);
+                let mut row_ptr = vec![0];
+                let mut row_cols = Vec::new();
+                for i in 0..d.ng {
+                    match &pattern {
+                        Some(p) if p.len() == d.ng => {
+                            row_cols.extend(p[i].iter().copied().filter(|&c| c < n))
+                        }
+                        _ => row_cols.extend(0..n),
+                    }
+                    row_ptr.push(row_cols.len());
+                }
+                let z = |m: usize| vec![0.0; m];
+                Stage {
+                    nx: d.nx,
+                    nu: d.nu,
+                    ng: d.ng,
+                    n,
+                    nx1,
+                    lo: z(d.ng),
+                    hi: z(d.ng),
+                    row_ptr,
+                    row_cols,
+                    nu_g: z(d.ng),
+                    row_sig: z(d.ng),
+                    row_eta: z(d.ng),
+                    side_row: Vec::with_capacity(2 * d.ng),
+                    side_sign: Vec::with_capacity(2 * d.ng),
+                    side_bound: Vec::with_capacity(2 * d.ng),
+                    s: Vec::with_capacity(2 * d.ng),
+                    z: Vec::with_capacity(2 * d.ng),
+                    st: Vec::with_capacity(2 * d.ng),
+                    ds: Vec::with_capacity(2 * d.ng),
+                    dz: Vec::with_capacity(2 * d.ng),
+                    w: z(n),
+                    wt: z(n),
+                    dw: z(n),
+                    lam: z(d.nx),
+                    lam_plus: z(d.nx),
+                    best_w: z(n),
+                    der: StageDerivs {
+                        val: StageValues {
+                            cost: 0.0,
+                            f: z(nx1),
+                            g: z(d.ng),
+                        },
+                        grad: z(n),
+                        fjac: z(nx1 * n),
+                        gjac: z(d.ng * n),
+                        hess: z(n * n),
+                    },
+                    valt: StageValues {
+                        cost: 0.0,
+                        f: z(nx1),
+                        g: z(d.ng),
+                    },
+                    hq: z(n * n),
+                    q: z(n),
+                    pm: z(d.nx * d.nx),
+                    pv: z(d.nx),
+                    rl: z(d.nu * d.nu),
+                    sbar: z(d.nu * d.nx),
+                    kv: z(d.nu),
+                }
             })
             .collect();
-        let valt = (0..=nn)
-            .map(|k| StageValues {
-                cost: 0.0,
-                f: vec![0.0; nxn(k)],
-                g: vec![0.0; dims[k].ng],
-            })
-            .collect();
-        let maxn = (0..=nn).map(n).max().unwrap_or(0);
-        let ng = || alloc((0..=nn).map(|k| dims[k].ng));
-        let nw = || alloc((0..=nn).map(n));
-        let nx = || alloc((0..=nn).map(|k| dims[k].nx));
         Solver {
             nn,
-            w: nw(),
-            wt: nw(),
-            lam: nx(),
-            lam_plus: nx(),
-            lo: ng(),
-            hi: ng(),
-            sl: ng(),
-            su: ng(),
-            zl: ng(),
-            zu: ng(),
-            slt: ng(),
-            sut: ng(),
-            dsl: ng(),
-            dsu: ng(),
-            dzl: ng(),
-            dzu: ng(),
-            der,
-            valt,
-            hq: alloc((0..=nn).map(|k| n(k) * n(k))),
-            q: nw(),
-            pm: alloc((0..=nn).map(|k| dims[k].nx * dims[k].nx)),
-            pv: nx(),
-            rl: alloc((0..=nn).map(|k| dims[k].nu * dims[k].nu)),
-            sbar: alloc((0..=nn).map(|k| dims[k].nu * dims[k].nx)),
-            kmat: alloc((0..=nn).map(|k| dims[k].nu * dims[k].nx)),
-            kv: alloc((0..=nn).map(|k| dims[k].nu)),
-            dw: nw(),
-            nu_g: ng(),
-            scratch_a: vec![0.0; maxn * maxn],
+            st,
             scratch_b: vec![0.0; maxn * maxn],
             scratch_c: vec![0.0; maxn * maxn],
             scratch_v: vec![0.0; maxn],
             scratch_v2: vec![0.0; maxn],
-            best_w: nw(),
             lam_tmp: vec![0.0; maxn],
             obj_scale: 1.0,
-            dims,
         }
+    }
+
+    /// Whether this workspace fits the shape of `prob`.
+    pub fn fits<P: OcpProblem>(&self, prob: &P) -> bool {
+        prob.horizon() == self.nn
+            && self.st.iter().enumerate().all(|(k, s)| {
+                let d = prob.dims(k);
+                d.nx == s.nx && d.nu == s.nu && d.ng == s.ng
+            })
     }
 
     fn eval_all_derivs<P: OcpProblem>(&mut self, prob: &P) -> bool {
         let inv = 1.0 / self.obj_scale;
         let sc = self.obj_scale;
         for k in 0..=self.nn {
-            for i in 0..self.dims[k].ng {
-                self.nu_g[k][i] = (self.zu[k][i] - self.zl[k][i]) * inv;
+            let (head, tail) = self.st.split_at_mut(k + 1);
+            let s = &mut head[k];
+            s.nu_g.iter_mut().for_each(|v| *v = 0.0);
+            for j in 0..s.z.len() {
+                s.nu_g[s.side_row[j]] -= s.side_sign[j] * s.z[j] * inv;
             }
-            let nx1 = if k < self.nn { self.dims[k + 1].nx } else { 0 };
-            for i in 0..nx1 {
-                self.lam_tmp[i] = self.lam[k + 1][i] * inv;
+            let nx1 = s.nx1;
+            if nx1 > 0 {
+                for i in 0..nx1 {
+                    self.lam_tmp[i] = tail[0].lam[i] * inv;
+                }
             }
             if prob
-                .eval_derivs(
-                    k,
-                    &self.w[k],
-                    &self.lam_tmp[..nx1],
-                    &self.nu_g[k],
-                    &mut self.der[k],
-                )
+                .eval_derivs(k, &s.w, &self.lam_tmp[..nx1], &s.nu_g, &mut s.der)
                 .is_err()
             {
                 return false;
             }
-            let d = &mut self.der[k];
+            let d = &mut s.der;
             d.val.cost *= sc;
-            d.grad.iter_mut().for_each(|v| *v *= sc);
-            d.hess.iter_mut().for_each(|v| *v *= sc);
-            if !all_finite(&self.der[k].grad)
-                || !all_finite(&self.der[k].hess)
-                || !self.der[k].val.cost.is_finite()
+            if !d.val.cost.is_finite() {
+                return false;
+            }
+            for v in d.grad.iter_mut() {
+                *v *= sc;
+            }
+            for v in d.hess.iter_mut() {
+                *v *= sc;
+            }
+            if !all_finite(&d.grad)
+                || !all_finite(&d.hess)
+                || !all_finite(&d.fjac)
+                || !all_finite(&d.gjac)
             {
                 return false;
             }
@@ -184,157 +240,161 @@ impl Solver {
         true
     }
 
-    /// Residuals and merit of the current (`trial == false`) or trial point.
+    /// (θ = ℓ1 residual, cost, Σ ln s, max true violation) at the current
+    /// or the trial point.
     fn theta_phi(&self, trial: bool) -> (f64, f64, f64, f64) {
-        let (w, sl, su) = if trial {
-            (&self.wt, &self.slt, &self.sut)
-        } else {
-            (&self.w, &self.sl, &self.su)
-        };
         let mut theta = 0.0;
-        let mut phi = 0.0;
+        let mut cost = 0.0;
         let mut lnsum = 0.0;
         let mut viol = 0.0f64;
         for k in 0..=self.nn {
-            let v = if trial {
-                &self.valt[k]
+            let s = &self.st[k];
+            let (v, slack) = if trial {
+                (&s.valt, &s.st)
             } else {
-                &self.der[k].val
+                (&s.der.val, &s.s)
             };
-            phi += v.cost;
+            cost += v.cost;
             if k < self.nn {
-                let nx1 = self.dims[k + 1].nx;
-                for i in 0..nx1 {
-                    let c = (v.f[i] - w[k + 1][i]).abs();
+                let wn = if trial {
+                    &self.st[k + 1].wt
+                } else {
+                    &self.st[k + 1].w
+                };
+                for i in 0..s.nx1 {
+                    let c = (v.f[i] - wn[i]).abs();
                     theta += c;
                     viol = viol.max(c);
                 }
             }
-            for i in 0..self.dims[k].ng {
-                let g = v.g[i];
-                if self.lo[k][i].is_finite() {
-                    theta += (g - self.lo[k][i] - sl[k][i]).abs();
-                    lnsum += sl[k][i].ln();
-                    viol = viol.max(self.lo[k][i] - g);
+            let mut prod = 1.0f64;
+            for j in 0..slack.len() {
+                let h = s.side_sign[j] * (v.g[s.side_row[j]] - s.side_bound[j]);
+                theta += (h - slack[j]).abs();
+                prod *= slack[j];
+                if j % 8 == 7 {
+                    lnsum += if prod.is_normal() {
+                        prod.ln()
+                    } else {
+                        slack[j - 7..=j].iter().map(|x| x.ln()).sum()
+                    };
+                    prod = 1.0;
                 }
-                if self.hi[k][i].is_finite() {
-                    theta += (self.hi[k][i] - g - su[k][i]).abs();
-                    lnsum += su[k][i].ln();
-                    viol = viol.max(g - self.hi[k][i]);
-                }
+                viol = viol.max(-h);
             }
+            let rem = slack.len() % 8;
+            lnsum += if prod.is_normal() {
+                prod.ln()
+            } else {
+                slack[slack.len() - rem..].iter().map(|x| x.ln()).sum()
+            };
         }
-        (theta, phi, lnsum, viol)
+        (theta, cost, lnsum, viol)
     }
 
-    /// Optimality errors: (dual, primal, compl(μ), compl(0), s_d, s_c).
-    fn errors(&self, mu: f64) -> (f64, f64, f64, f64, f64, f64, f64) {
+    fn errors(&mut self) -> Errors {
         let mut dual = 0.0f64;
         let mut primal = 0.0f64;
-        let mut cmu = 0.0f64;
         let mut c0 = 0.0f64;
         let mut cmin = f64::INFINITY;
         let mut sum_mult = 0.0;
         let mut cnt_mult = 0usize;
         let mut sum_z = 0.0;
         let mut cnt_z = 0usize;
+        let r = &mut self.scratch_v;
         for k in 0..=self.nn {
-            let StageDims { nx, nu, ng } = self.dims[k];
-            let n = nx + nu;
-            let d = &self.der[k];
-            let j0 = if k == 0 { nx } else { 0 };
-            for j in j0..n {
-                let mut r = d.grad[j];
-                if k < self.nn {
-                    let nx1 = self.dims[k + 1].nx;
-                    for i in 0..nx1 {
-                        r += d.fjac[i * n + j] * self.lam[k + 1][i];
+            let s = &self.st[k];
+            let (nx, n) = (s.nx, s.n);
+            let d = &s.der;
+            let r = &mut r[..n];
+            r.copy_from_slice(&d.grad);
+            if k < self.nn {
+                let ln = &self.st[k + 1].lam;
+                for i in 0..s.nx1 {
+                    let l = ln[i];
+                    if l == 0.0 {
+                        continue;
+                    }
+                    for (rj, fj) in r.iter_mut().zip(&d.fjac[i * n..(i + 1) * n]) {
+                        *rj += fj * l;
                     }
                 }
-                if k >= 1 && j < nx {
-                    r -= self.lam[k][j];
-                }
-                for i in 0..ng {
-                    r += d.gjac[i * n + j] * (self.zu[k][i] - self.zl[k][i]);
-                }
-                dual = dual.max(r.abs());
-            }
-            if k < self.nn {
-                for i in 0..self.dims[k + 1].nx {
-                    primal = primal.max((d.val.f[i] - self.w[k + 1][i]).abs());
-                    sum_mult += self.lam[k + 1][i].abs();
+                for i in 0..s.nx1 {
+                    primal = primal.max((d.val.f[i] - self.st[k + 1].w[i]).abs());
+                    sum_mult += ln[i].abs();
                     cnt_mult += 1;
                 }
             }
-            for i in 0..ng {
-                let g = d.val.g[i];
-                if self.lo[k][i].is_finite() {
-                    primal = primal.max((g - self.lo[k][i] - self.sl[k][i]).abs());
-                    let c = self.sl[k][i] * self.zl[k][i];
-                    cmu = cmu.max((c - mu).abs());
-                    c0 = c0.max(c);
-                    cmin = cmin.min(c);
-                    sum_z += self.zl[k][i];
-                    cnt_z += 1;
+            if k >= 1 {
+                for j in 0..nx {
+                    r[j] -= s.lam[j];
                 }
-                if self.hi[k][i].is_finite() {
-                    primal = primal.max((self.hi[k][i] - g - self.su[k][i]).abs());
-                    let c = self.su[k][i] * self.zu[k][i];
-                    cmu = cmu.max((c - mu).abs());
-                    c0 = c0.max(c);
-                    cmin = cmin.min(c);
-                    sum_z += self.zu[k][i];
-                    cnt_z += 1;
+            }
+            for j in 0..s.z.len() {
+                let i = s.side_row[j];
+                let m = -s.side_sign[j] * s.z[j];
+                for p in s.row_ptr[i]..s.row_ptr[i + 1] {
+                    let c = s.row_cols[p];
+                    r[c] += d.gjac[i * n + c] * m;
                 }
+                let h = s.side_sign[j] * (d.val.g[i] - s.side_bound[j]);
+                primal = primal.max((h - s.s[j]).abs());
+                let c = s.s[j] * s.z[j];
+                c0 = c0.max(c);
+                cmin = cmin.min(c);
+                sum_z += s.z[j];
+                cnt_z += 1;
+            }
+            let j0 = if k == 0 { nx } else { 0 };
+            for &v in &r[j0..] {
+                dual = dual.max(v.abs());
             }
         }
         let smax = 100.0;
         let sd = ((sum_mult + sum_z) / ((cnt_mult + cnt_z).max(1) as f64)).max(smax) / smax;
         let sc = (sum_z / (cnt_z.max(1) as f64)).max(smax) / smax;
-        (dual, primal, cmu, c0, sd, sc, cmin)
+        Errors {
+            dual,
+            primal,
+            c0,
+            cmin,
+            sd,
+            sc,
+        }
     }
 
     /// Build the barrier-condensed stage QPs.
     fn condense(&mut self, mu: f64) {
-        for k in 0..=self.nn {
-            let StageDims { nx, nu, ng } = self.dims[k];
-            let n = nx + nu;
-            let d = &self.der[k];
-            let hq = &mut self.hq[k];
-            hq.copy_from_slice(&d.hess);
-            let q = &mut self.q[k];
-            q.copy_from_slice(&d.grad);
-            for i in 0..ng {
-                let g = d.val.g[i];
-                let mut sig = 0.0;
-                let mut eta = 0.0;
-                if self.lo[k][i].is_finite() {
-                    let s = self.sl[k][i];
-                    let z = self.zl[k][i];
-                    let r = g - self.lo[k][i] - s;
-                    sig += z / s;
-                    eta += -mu / s + (z / s) * r;
-                }
-                if self.hi[k][i].is_finite() {
-                    let s = self.su[k][i];
-                    let z = self.zu[k][i];
-                    let r = self.hi[k][i] - g - s;
-                    sig += z / s;
-                    eta += mu / s - (z / s) * r;
-                }
+        for s in self.st.iter_mut() {
+            let n = s.n;
+            s.hq.copy_from_slice(&s.der.hess);
+            s.q.copy_from_slice(&s.der.grad);
+            s.row_sig.iter_mut().for_each(|v| *v = 0.0);
+            s.row_eta.iter_mut().for_each(|v| *v = 0.0);
+            for j in 0..s.z.len() {
+                let i = s.side_row[j];
+                let (sj, zj) = (s.s[j], s.z[j]);
+                let h = s.side_sign[j] * (s.der.val.g[i] - s.side_bound[j]);
+                let sig = zj / sj;
+                s.row_sig[i] += sig;
+                s.row_eta[i] += s.side_sign[j] * (-mu / sj + sig * (h - sj));
+            }
+            let gj = &s.der.gjac;
+            for i in 0..s.ng {
+                let (sig, eta) = (s.row_sig[i], s.row_eta[i]);
                 if sig == 0.0 && eta == 0.0 {
                     continue;
                 }
-                let row = &d.gjac[i * n..(i + 1) * n];
-                for a in 0..n {
-                    let ja = row[a];
+                let cols = &s.row_cols[s.row_ptr[i]..s.row_ptr[i + 1]];
+                for &a in cols {
+                    let ja = gj[i * n + a];
                     if ja == 0.0 {
                         continue;
                     }
-                    q[a] += ja * eta;
+                    s.q[a] += ja * eta;
                     let sja = sig * ja;
-                    for b in 0..n {
-                        hq[a * n + b] += sja * row[b];
+                    for &b in cols {
+                        s.hq[a * n + b] += sja * gj[i * n + b];
                     }
                 }
             }
@@ -343,111 +403,81 @@ impl Solver {
 
     /// Backward Riccati factorization with primal regularization `delta`.
     /// Returns false if a reduced input Hessian is not positive definite.
+    ///
+    /// Per stage: `Rbar = R + BᵀPB = L·Lᵀ`, `Y = L⁻¹·(S + BᵀPA)` (kept in
+    /// `sbar`), `P_k = Q + AᵀPA − YᵀY`.
     fn factor(&mut self, delta: f64) -> bool {
         let nn = self.nn;
         for k in (0..=nn).rev() {
-            let StageDims { nx, nu, .. } = self.dims[k];
-            let n = nx + nu;
-            let hq = &self.hq[k];
-            // Qbar (nx×nx) into scratch_a, Sbar (nu×nx) into sbar, Rbar into rl.
-            let qbar = &mut self.scratch_a[..nx * nx];
-            for i in 0..nx {
-                for j in 0..nx {
-                    qbar[i * nx + j] = hq[i * n + j];
-                }
-                qbar[i * nx + i] += delta;
-            }
-            let sbar = &mut self.sbar[k];
-            let rbar = &mut self.rl[k];
-            for i in 0..nu {
-                for j in 0..nx {
-                    sbar[i * nx + j] = hq[(nx + i) * n + j];
-                }
-                for j in 0..nu {
-                    rbar[i * nu + j] = hq[(nx + i) * n + nx + j];
-                }
-                rbar[i * nu + i] += delta;
+            let (head, tail) = self.st.split_at_mut(k + 1);
+            let s = &mut head[k];
+            let (nx, nu, n) = (s.nx, s.nu, s.n);
+            // H = condensed stage Hessian + δI (+ FᵀPF) in scratch_c (n × n)
+            let h = &mut self.scratch_c[..n * n];
+            h.copy_from_slice(&s.hq);
+            for i in 0..n {
+                h[i * n + i] += delta;
             }
             if k < nn {
-                let nx1 = self.dims[k + 1].nx;
-                let p1 = &self.pm[k + 1];
-                let fj = &self.der[k].fjac;
-                // PF = P' · [A B]  (nx1 × n) in scratch_b, skipping zeros of F
+                let nx1 = s.nx1;
+                let p1 = &tail[0].pm[..nx1 * nx1];
+                let fj = &s.der.fjac[..nx1 * n];
                 let pf = &mut self.scratch_b[..nx1 * n];
                 pf.iter_mut().for_each(|v| *v = 0.0);
-                for l in 0..nx1 {
-                    let frow = &fj[l * n..(l + 1) * n];
-                    for (j, &f) in frow.iter().enumerate() {
-                        if f == 0.0 {
-                            continue;
-                        }
-                        for i in 0..nx1 {
-                            pf[i * n + j] += p1[i * nx1 + l] * f;
+                for i in 0..nx1 {
+                    let dst = &mut pf[i * n..(i + 1) * n];
+                    for l in 0..nx1 {
+                        let pil = p1[i * nx1 + l];
+                        if pil != 0.0 {
+                            axpy(pil, &fj[l * n..(l + 1) * n], dst);
                         }
                     }
                 }
-                // H += Fᵀ·PF (lower triangle by rows), then scatter into Qbar/Sbar/Rbar
-                let fpf = &mut self.scratch_c[..n * n];
-                fpf.iter_mut().for_each(|v| *v = 0.0);
                 for l in 0..nx1 {
-                    let frow = &fj[l * n..(l + 1) * n];
                     let prow = &pf[l * n..(l + 1) * n];
-                    for (i, &f) in frow.iter().enumerate() {
-                        if f == 0.0 {
-                            continue;
-                        }
-                        let dst = &mut fpf[i * n..i * n + i + 1];
-                        for (d, &pv) in dst.iter_mut().zip(prow.iter()) {
-                            *d += f * pv;
+                    for i in 0..n {
+                        let f = fj[l * n + i];
+                        if f != 0.0 {
+                            axpy(f, prow, &mut h[i * n..(i + 1) * n]);
                         }
                     }
                 }
-                for i in 0..n {
-                    for j in 0..=i {
-                        let s = fpf[i * n + j];
-                        if i < nx {
-                            qbar[i * nx + j] += s;
-                            if j != i {
-                                qbar[j * nx + i] += s;
-                            }
-                        } else if j < nx {
-                            sbar[(i - nx) * nx + j] += s;
-                        } else {
-                            rbar[(i - nx) * nu + (j - nx)] += s;
-                            if j != i {
-                                rbar[(j - nx) * nu + (i - nx)] += s;
-                            }
-                        }
-                    }
-                }
-                // Sbar also needs entries with i < nx, j >= nx: these are the
-                // transposes, already covered since Sbar(i-nx, j) for i>=nx, j<nx.
+            }
+            let rbar = &mut s.rl[..nu * nu];
+            let y = &mut s.sbar[..nu * nx];
+            for i in 0..nu {
+                rbar[i * nu..(i + 1) * nu].copy_from_slice(&h[(nx + i) * n + nx..(nx + i + 1) * n]);
+                y[i * nx..(i + 1) * nx].copy_from_slice(&h[(nx + i) * n..(nx + i) * n + nx]);
             }
             if nu > 0 && !cholesky(rbar, nu) {
                 return false;
             }
-            // K = -Rbar^{-1} Sbar (column by column)
-            let kmat = &mut self.kmat[k];
-            let col = &mut self.scratch_v[..nu];
-            for j in 0..nx {
-                for i in 0..nu {
-                    col[i] = sbar[i * nx + j];
+            // Y = L⁻¹·Sbar, row-oriented forward substitution
+            for i in 0..nu {
+                let d = rbar[i * nu + i];
+                for l in 0..i {
+                    let c = rbar[i * nu + l];
+                    if c != 0.0 {
+                        let (a, b) = y.split_at_mut(i * nx);
+                        axpy(-c, &a[l * nx..(l + 1) * nx], &mut b[..nx]);
+                    }
                 }
-                chol_solve(rbar, nu, col);
-                for i in 0..nu {
-                    kmat[i * nx + j] = -col[i];
+                for v in &mut y[i * nx..(i + 1) * nx] {
+                    *v /= d;
                 }
             }
             if k > 0 {
-                let pm = &mut self.pm[k];
+                let pm = &mut s.pm[..nx * nx];
                 for i in 0..nx {
-                    for j in 0..=i {
-                        let mut s = qbar[i * nx + j];
-                        for l in 0..nu {
-                            s += sbar[l * nx + i] * kmat[l * nx + j];
+                    pm[i * nx..(i + 1) * nx].copy_from_slice(&h[i * n..i * n + nx]);
+                }
+                for l in 0..nu {
+                    let yl = &y[l * nx..(l + 1) * nx];
+                    for i in 0..nx {
+                        let a = yl[i];
+                        if a != 0.0 {
+                            axpy(-a, yl, &mut pm[i * nx..(i + 1) * nx]);
                         }
-                        pm[i * nx + j] = s;
-                        pm[j * nx + i] = s;
                     }
                 }
                 if !all_finite(pm) {
@@ -458,126 +488,100 @@ impl Solver {
         true
     }
 
-    /// Backward pass for the right-hand side (after [`Self::factor`]) and
-    /// forward pass: fills `dw` and `lam_plus`.
+    /// Right-hand-side backward pass and forward pass: fills `dw`, `lam_plus`.
     fn solve_rhs(&mut self) {
         let nn = self.nn;
         for k in (0..=nn).rev() {
-            let StageDims { nx, nu, .. } = self.dims[k];
-            let n = nx + nu;
-            let q = &self.q[k];
+            let (head, tail) = self.st.split_at_mut(k + 1);
+            let s = &mut head[k];
+            let (nx, nu, n) = (s.nx, s.nu, s.n);
             let qbar = &mut self.scratch_v[..n];
-            qbar.copy_from_slice(q);
+            qbar.copy_from_slice(&s.q);
             if k < nn {
-                let nx1 = self.dims[k + 1].nx;
-                let p1 = &self.pm[k + 1];
-                let pv1 = &self.pv[k + 1];
-                let f = &self.der[k].val.f;
+                let nx1 = s.nx1;
+                let nxt = &tail[0];
+                let f = &s.der.val.f;
                 let tmp = &mut self.scratch_v2[..nx1];
                 for i in 0..nx1 {
-                    let mut s = pv1[i];
+                    let mut v = nxt.pv[i];
                     for l in 0..nx1 {
-                        s += p1[i * nx1 + l] * (f[l] - self.w[k + 1][l]);
+                        v += nxt.pm[i * nx1 + l] * (f[l] - nxt.w[l]);
                     }
-                    tmp[i] = s;
+                    tmp[i] = v;
                 }
-                let fj = &self.der[k].fjac;
-                for j in 0..n {
-                    let mut s = 0.0;
-                    for l in 0..nx1 {
-                        s += fj[l * n + j] * tmp[l];
-                    }
-                    qbar[j] += s;
+                let fj = &s.der.fjac;
+                for l in 0..nx1 {
+                    axpy(tmp[l], &fj[l * n..(l + 1) * n], qbar);
                 }
             }
-            let kv = &mut self.kv[k];
-            for i in 0..nu {
-                kv[i] = -qbar[nx + i];
-            }
+            // kv = L⁻¹·rbar (the forward pass finishes du = −L⁻ᵀ(Y·dx + kv))
+            s.kv[..nu].copy_from_slice(&qbar[nx..n]);
             if nu > 0 {
-                chol_solve(&self.rl[k], nu, kv);
+                forward_subst(&s.rl, nu, &mut s.kv);
             }
             if k > 0 {
-                let sbar = &self.sbar[k];
-                let pv = &mut self.pv[k];
-                for i in 0..nx {
-                    let mut s = qbar[i];
-                    for l in 0..nu {
-                        s += sbar[l * nx + i] * kv[l];
-                    }
-                    pv[i] = s;
+                s.pv[..nx].copy_from_slice(&qbar[..nx]);
+                for l in 0..nu {
+                    axpy(-s.kv[l], &s.sbar[l * nx..(l + 1) * nx], &mut s.pv[..nx]);
                 }
             }
         }
-        // forward
-        let nx0 = self.dims[0].nx;
-        for i in 0..nx0 {
-            self.dw[0][i] = 0.0;
-        }
+        let nx0 = self.st[0].nx;
+        self.st[0].dw[..nx0].iter_mut().for_each(|v| *v = 0.0);
         for k in 0..=nn {
-            let StageDims { nx, nu, .. } = self.dims[k];
-            let n = nx + nu;
-            let (head, tail) = self.dw.split_at_mut(k + 1);
-            let dwk = &mut head[k];
-            for i in 0..nu {
-                let mut s = self.kv[k][i];
-                for j in 0..nx {
-                    s += self.kmat[k][i * nx + j] * dwk[j];
+            let (head, tail) = self.st.split_at_mut(k + 1);
+            let s = &mut head[k];
+            let (nx, nu, n) = (s.nx, s.nu, s.n);
+            {
+                let (dx, du) = s.dw.split_at_mut(nx);
+                for i in 0..nu {
+                    let mut v = s.kv[i];
+                    for (yv, xv) in s.sbar[i * nx..(i + 1) * nx].iter().zip(dx.iter()) {
+                        v += yv * xv;
+                    }
+                    du[i] = -v;
                 }
-                dwk[nx + i] = s;
+                if nu > 0 {
+                    back_subst(&s.rl, nu, du);
+                }
             }
             if k < nn {
-                let nx1 = self.dims[k + 1].nx;
-                let fj = &self.der[k].fjac;
-                let f = &self.der[k].val.f;
-                let dwn = &mut tail[0];
+                let nxt = &mut tail[0];
+                let nx1 = s.nx1;
                 for i in 0..nx1 {
-                    let mut s = f[i] - self.w[k + 1][i];
-                    for j in 0..n {
-                        s += fj[i * n + j] * dwk[j];
+                    let mut v = s.der.val.f[i] - nxt.w[i];
+                    for (fv, dv) in s.der.fjac[i * n..(i + 1) * n].iter().zip(&s.dw) {
+                        v += fv * dv;
                     }
-                    dwn[i] = s;
+                    nxt.dw[i] = v;
                 }
-                let p1 = &self.pm[k + 1];
-                let lp = &mut self.lam_plus[k + 1];
                 for i in 0..nx1 {
-                    let mut s = self.pv[k + 1][i];
-                    for l in 0..nx1 {
-                        s += p1[i * nx1 + l] * dwn[l];
+                    let mut v = nxt.pv[i];
+                    for (pv, dv) in nxt.pm[i * nx1..(i + 1) * nx1].iter().zip(&nxt.dw[..nx1]) {
+                        v += pv * dv;
                     }
-                    lp[i] = s;
+                    nxt.lam_plus[i] = v;
                 }
             }
         }
     }
 
-    /// Slack and bound-multiplier steps from the primal step.
+    /// Slack and multiplier steps from the primal step.
     fn slack_steps(&mut self, mu: f64) {
-        for k in 0..=self.nn {
-            let StageDims { nx, nu, ng } = self.dims[k];
-            let n = nx + nu;
-            let d = &self.der[k];
-            for i in 0..ng {
-                let row = &d.gjac[i * n..(i + 1) * n];
+        for s in self.st.iter_mut() {
+            let n = s.n;
+            for j in 0..s.z.len() {
+                let i = s.side_row[j];
                 let mut jd = 0.0;
-                for a in 0..n {
-                    jd += row[a] * self.dw[k][a];
+                for p in s.row_ptr[i]..s.row_ptr[i + 1] {
+                    let c = s.row_cols[p];
+                    jd += s.der.gjac[i * n + c] * s.dw[c];
                 }
-                let g = d.val.g[i];
-                if self.lo[k][i].is_finite() {
-                    let s = self.sl[k][i];
-                    let z = self.zl[k][i];
-                    let ds = jd + (g - self.lo[k][i] - s);
-                    self.dsl[k][i] = ds;
-                    self.dzl[k][i] = mu / s - z - (z / s) * ds;
-                }
-                if self.hi[k][i].is_finite() {
-                    let s = self.su[k][i];
-                    let z = self.zu[k][i];
-                    let ds = -jd + (self.hi[k][i] - g - s);
-                    self.dsu[k][i] = ds;
-                    self.dzu[k][i] = mu / s - z - (z / s) * ds;
-                }
+                let sg = s.side_sign[j];
+                let h = sg * (s.der.val.g[i] - s.side_bound[j]);
+                let ds = sg * jd + (h - s.s[j]);
+                s.ds[j] = ds;
+                s.dz[j] = mu / s.s[j] - s.z[j] - (s.z[j] / s.s[j]) * ds;
             }
         }
     }
@@ -585,23 +589,13 @@ impl Solver {
     fn max_steps(&self, tau: f64) -> (f64, f64) {
         let mut ap = 1.0f64;
         let mut az = 1.0f64;
-        for k in 0..=self.nn {
-            for i in 0..self.dims[k].ng {
-                if self.lo[k][i].is_finite() {
-                    if self.dsl[k][i] < 0.0 {
-                        ap = ap.min(-tau * self.sl[k][i] / self.dsl[k][i]);
-                    }
-                    if self.dzl[k][i] < 0.0 {
-                        az = az.min(-tau * self.zl[k][i] / self.dzl[k][i]);
-                    }
+        for s in &self.st {
+            for j in 0..s.z.len() {
+                if s.ds[j] < 0.0 {
+                    ap = ap.min(-tau * s.s[j] / s.ds[j]);
                 }
-                if self.hi[k][i].is_finite() {
-                    if self.dsu[k][i] < 0.0 {
-                        ap = ap.min(-tau * self.su[k][i] / self.dsu[k][i]);
-                    }
-                    if self.dzu[k][i] < 0.0 {
-                        az = az.min(-tau * self.zu[k][i] / self.dzu[k][i]);
-                    }
+                if s.dz[j] < 0.0 {
+                    az = az.min(-tau * s.z[j] / s.dz[j]);
                 }
             }
         }
@@ -609,21 +603,19 @@ impl Solver {
     }
 
     fn set_trial<P: OcpProblem>(&mut self, prob: &P, alpha: f64) -> bool {
-        for k in 0..=self.nn {
-            let n = self.w[k].len();
-            for j in 0..n {
-                self.wt[k][j] = self.w[k][j] + alpha * self.dw[k][j];
+        let sc = self.obj_scale;
+        for (k, s) in self.st.iter_mut().enumerate() {
+            for j in 0..s.n {
+                s.wt[j] = s.w[j] + alpha * s.dw[j];
             }
-            for i in 0..self.dims[k].ng {
-                self.slt[k][i] = self.sl[k][i] + alpha * self.dsl[k][i];
-                self.sut[k][i] = self.su[k][i] + alpha * self.dsu[k][i];
+            for j in 0..s.z.len() {
+                s.st[j] = s.s[j] + alpha * s.ds[j];
             }
-            if prob.eval_values(k, &self.wt[k], &mut self.valt[k]).is_err() {
+            if prob.eval_values(k, &s.wt, &mut s.valt).is_err() {
                 return false;
             }
-            self.valt[k].cost *= self.obj_scale;
-            let v = &self.valt[k];
-            if !v.cost.is_finite() || !all_finite(&v.f) || !all_finite(&v.g) {
+            s.valt.cost *= sc;
+            if !s.valt.cost.is_finite() || !all_finite(&s.valt.f) || !all_finite(&s.valt.g) {
                 return false;
             }
         }
@@ -632,32 +624,25 @@ impl Solver {
 
     fn accept_trial(&mut self, alpha: f64, alpha_z: f64, mu: f64) {
         let kappa_sigma = 1e10;
-        for k in 0..=self.nn {
-            std::mem::swap(&mut self.w[k], &mut self.wt[k]);
-            std::mem::swap(&mut self.sl[k], &mut self.slt[k]);
-            std::mem::swap(&mut self.su[k], &mut self.sut[k]);
-            for i in 0..self.lam[k].len() {
-                if k >= 1 {
-                    self.lam[k][i] += alpha * (self.lam_plus[k][i] - self.lam[k][i]);
+        for (k, s) in self.st.iter_mut().enumerate() {
+            std::mem::swap(&mut s.w, &mut s.wt);
+            std::mem::swap(&mut s.s, &mut s.st);
+            if k >= 1 {
+                for i in 0..s.nx {
+                    s.lam[i] += alpha * (s.lam_plus[i] - s.lam[i]);
                 }
             }
-            for i in 0..self.dims[k].ng {
-                if self.lo[k][i].is_finite() {
-                    let z = self.zl[k][i] + alpha_z * self.dzl[k][i];
-                    let s = self.sl[k][i];
-                    self.zl[k][i] = z.clamp(mu / (kappa_sigma * s), kappa_sigma * mu / s);
-                }
-                if self.hi[k][i].is_finite() {
-                    let z = self.zu[k][i] + alpha_z * self.dzu[k][i];
-                    let s = self.su[k][i];
-                    self.zu[k][i] = z.clamp(mu / (kappa_sigma * s), kappa_sigma * mu / s);
-                }
+            for j in 0..s.z.len() {
+                let z = s.z[j] + alpha_z * s.dz[j];
+                let sj = s.s[j];
+                s.z[j] = z.clamp(mu / (kappa_sigma * sj), kappa_sigma * mu / sj);
             }
         }
     }
 
-    /// Solve from `start` (`start.w` must hold every stage's variables; the
-    /// state part of stage 0 is replaced by the problem's initial state).
+    /// Solve from `start` (`start.w` should hold every stage's variables;
+    /// missing stages start at zero; the state part of stage 0 is replaced
+    /// by the problem's initial state).
     pub fn solve<P: OcpProblem>(
         &mut self,
         prob: &P,
@@ -666,58 +651,61 @@ impl Solver {
     ) -> SolveResult {
         let t0 = Instant::now();
         let nn = self.nn;
+        let trace = std::env::var_os("ECODRIVE_TRACE").is_some();
         let warm = start.z_lo.is_some() && start.z_hi.is_some();
-        let mut mu = if warm {
-            start.mu.unwrap_or(1e-3)
-        } else {
-            start.mu.unwrap_or(opts.mu_init)
-        };
+        let mut mu = start.mu.unwrap_or(if warm { 1e-3 } else { opts.mu_init });
         for k in 0..=nn {
-            let n = self.w[k].len();
-            if start.w.len() > k && start.w[k].len() == n {
-                self.w[k].copy_from_slice(&start.w[k]);
-            } else {
-                self.w[k].iter_mut().for_each(|v| *v = 0.0);
+            let s = &mut self.st[k];
+            match start.w.get(k) {
+                Some(w) if w.len() == s.n => s.w.copy_from_slice(w),
+                _ => s.w.iter_mut().for_each(|v| *v = 0.0),
             }
-            let (lo, hi) = (&mut self.lo[k], &mut self.hi[k]);
-            prob.bounds(k, lo, hi);
-            match &start.lam {
-                Some(l) if l.len() > k && l[k].len() == self.lam[k].len() => {
-                    self.lam[k].copy_from_slice(&l[k])
+            match start.lam.as_ref().and_then(|l| l.get(k)) {
+                Some(l) if l.len() == s.nx && k >= 1 => s.lam.copy_from_slice(l),
+                _ => s.lam.iter_mut().for_each(|v| *v = 0.0),
+            }
+            prob.bounds(k, &mut s.lo, &mut s.hi);
+            s.side_row.clear();
+            s.side_sign.clear();
+            s.side_bound.clear();
+            for i in 0..s.ng {
+                if s.lo[i].is_finite() {
+                    s.side_row.push(i);
+                    s.side_sign.push(1.0);
+                    s.side_bound.push(s.lo[i]);
                 }
-                _ => self.lam[k].iter_mut().for_each(|v| *v = 0.0),
+                if s.hi[i].is_finite() {
+                    s.side_row.push(i);
+                    s.side_sign.push(-1.0);
+                    s.side_bound.push(s.hi[i]);
+                }
+            }
+            let m = s.side_row.len();
+            for v in [&mut s.s, &mut s.z, &mut s.st, &mut s.ds, &mut s.dz] {
+                v.clear();
+                v.resize(m, 0.0);
             }
         }
-        let nx0 = self.dims[0].nx;
-        prob.initial_state(&mut self.w[0][..nx0]);
-        // initial values
-        let mut ok = true;
-        for k in 0..=nn {
-            if prob
-                .eval_values(k, &self.w[k], &mut self.der[k].val)
-                .is_err()
-            {
-                ok = false;
-            }
-        }
-        if !ok {
-            return self.finish(prob, Status::NumericalFailure, 0, mu, t0, false);
+        let nx0 = self.st[0].nx;
+        {
+            let s0 = &mut self.st[0];
+            prob.initial_state(&mut s0.w[..nx0]);
         }
         // gradient-based objective scaling (as IPOPT): max |∇f| ≤ 100
         self.obj_scale = 1.0;
         let mut gmax = 0.0f64;
         for k in 0..=nn {
-            let nx1 = if k < nn { self.dims[k + 1].nx } else { 0 };
-            let zeros_l = vec![0.0; nx1];
-            let zeros_g = vec![0.0; self.dims[k].ng];
+            let s = &mut self.st[k];
+            self.lam_tmp.iter_mut().for_each(|v| *v = 0.0);
+            s.nu_g.iter_mut().for_each(|v| *v = 0.0);
             if prob
-                .eval_derivs(k, &self.w[k], &zeros_l, &zeros_g, &mut self.der[k])
+                .eval_derivs(k, &s.w, &self.lam_tmp[..s.nx1], &s.nu_g, &mut s.der)
                 .is_err()
             {
                 return self.finish(prob, Status::NumericalFailure, 0, mu, t0, false);
             }
-            let j0 = if k == 0 { self.dims[0].nx } else { 0 };
-            for &g in &self.der[k].grad[j0..] {
+            let j0 = if k == 0 { nx0 } else { 0 };
+            for &g in &s.der.grad[j0..] {
                 gmax = gmax.max(g.abs());
             }
         }
@@ -725,66 +713,43 @@ impl Solver {
             self.obj_scale = 100.0 / gmax;
         }
         let sc = self.obj_scale;
-        for k in 0..=nn {
-            self.lam[k].iter_mut().for_each(|v| *v *= sc);
-        }
-        let push = if warm {
+        let push0 = if warm {
             opts.bound_push.min(1e-3)
         } else {
             opts.bound_push
         };
         for k in 0..=nn {
-            for i in 0..self.dims[k].ng {
-                let g = self.der[k].val.g[i];
-                let (lo, hi) = (self.lo[k][i], self.hi[k][i]);
-                let range = hi - lo;
+            let s = &mut self.st[k];
+            s.lam.iter_mut().for_each(|v| *v *= sc);
+            for j in 0..s.side_row.len() {
+                let i = s.side_row[j];
+                let range = s.hi[i] - s.lo[i];
                 let push = if range.is_finite() {
-                    push.min(0.5 * range).max(1e-8)
+                    push0.min(0.5 * range).max(1e-10)
                 } else {
-                    push
+                    push0
                 };
-                self.sl[k][i] = if lo.is_finite() {
-                    (g - lo).max(push)
+                let h = s.side_sign[j] * (s.der.val.g[i] - s.side_bound[j]);
+                s.s[j] = h.max(push);
+                let given = if s.side_sign[j] > 0.0 {
+                    start
+                        .z_lo
+                        .as_ref()
+                        .and_then(|z| z.get(k))
+                        .and_then(|z| z.get(i))
+                        .copied()
                 } else {
-                    1.0
+                    start
+                        .z_hi
+                        .as_ref()
+                        .and_then(|z| z.get(k))
+                        .and_then(|z| z.get(i))
+                        .copied()
                 };
-                self.su[k][i] = if hi.is_finite() {
-                    (hi - g).max(push)
-                } else {
-                    1.0
+                s.z[j] = match given {
+                    Some(z) if warm && z.is_finite() => (z * sc).max(1e-2 * mu / s.s[j]).max(1e-14),
+                    _ => mu / s.s[j],
                 };
-                let zl0 = start
-                    .z_lo
-                    .as_ref()
-                    .and_then(|z| z.get(k))
-                    .and_then(|z| z.get(i))
-                    .copied();
-                let zu0 = start
-                    .z_hi
-                    .as_ref()
-                    .and_then(|z| z.get(k))
-                    .and_then(|z| z.get(i))
-                    .copied();
-                self.zl[k][i] = if lo.is_finite() {
-                    match zl0 {
-                        Some(z) if warm => (z * sc).max(mu / self.sl[k][i] * 1e-2).max(1e-12),
-                        _ => mu / self.sl[k][i],
-                    }
-                } else {
-                    0.0
-                };
-                self.zu[k][i] = if hi.is_finite() {
-                    match zu0 {
-                        Some(z) if warm => (z * sc).max(mu / self.su[k][i] * 1e-2).max(1e-12),
-                        _ => mu / self.su[k][i],
-                    }
-                } else {
-                    0.0
-                };
-                self.dsl[k][i] = 0.0;
-                self.dsu[k][i] = 0.0;
-                self.dzl[k][i] = 0.0;
-                self.dzu[k][i] = 0.0;
             }
         }
         let mut filter = Filter {
@@ -804,28 +769,34 @@ impl Solver {
                 status = Status::NumericalFailure;
                 break;
             }
-            let (dual, primal, cmu, c0, sd, sc, cmin) = self.errors(mu);
+            let e = self.errors();
             let (theta, cost_now, lnsum_now, viol) = self.theta_phi(false);
             if iter == 0 {
                 theta_max = 1e4 * theta.max(1.0);
                 theta_min = 1e-4 * theta.max(1.0);
             }
             if viol < best_viol * 0.99 {
-                best_viol = viol;
                 stall = 0;
             } else {
                 stall += 1;
             }
             if viol <= best_viol {
-                for k in 0..=nn {
-                    self.best_w[k].copy_from_slice(&self.w[k]);
+                best_viol = viol;
+                for s in self.st.iter_mut() {
+                    s.best_w.copy_from_slice(&s.w);
                 }
             }
-            let e0 = (dual / sd).max(primal).max(c0 / sc);
-            if std::env::var_os("ECODRIVE_TRACE").is_some() {
-                eprintln!("TRACE it {iter} mu {mu:.1e} sc {:.1e} obj {cost_now:.6e} theta {theta:.2e} dual {dual:.2e} primal {primal:.2e} c0 {c0:.2e} viol {viol:.2e} sd {sd:.1e} dl {delta_last:.1e}", self.obj_scale);
+            let e0 = (e.dual / e.sd).max(e.primal).max(e.c0 / e.sc);
+            if trace {
+                eprintln!(
+                    "TRACE it {iter} mu {mu:.1e} sc {sc:.1e} obj {:.6e} theta {theta:.2e} dual {:.2e} primal {:.2e} c0 {:.2e} viol {viol:.2e}",
+                    cost_now / sc,
+                    e.dual,
+                    e.primal,
+                    e.c0
+                );
             }
-            if e0 <= opts.tol && primal <= opts.constr_viol_tol.max(opts.tol) {
+            if e0 <= opts.tol && e.primal <= opts.constr_viol_tol.max(opts.tol) {
                 status = Status::Optimal;
                 break;
             }
@@ -838,17 +809,13 @@ impl Solver {
             } else {
                 acceptable_count = 0;
             }
-            if iter >= opts.max_iter {
+            if iter >= opts.max_iter || t0.elapsed().as_secs_f64() > opts.max_time_s {
                 status = if e0 <= opts.acceptable_tol {
                     Status::Acceptable
-                } else {
+                } else if best_viol > 1e-6 {
+                    Status::Infeasible
+                } else if iter >= opts.max_iter {
                     Status::MaxIterations
-                };
-                break;
-            }
-            if t0.elapsed().as_secs_f64() > opts.max_time_s {
-                status = if e0 <= opts.acceptable_tol {
-                    Status::Acceptable
                 } else {
                     Status::MaxTime
                 };
@@ -858,10 +825,16 @@ impl Solver {
                 status = Status::Infeasible;
                 break;
             }
-            // barrier update (monotone)
-            let mut emu = (dual / sd).max(primal).max(cmu / sc);
+            // monotone barrier update (Fiacco–McCormick), possibly several
+            // decreases in one iteration
             let mut changed = false;
             for _ in 0..8 {
+                let cmu = if e.cmin.is_finite() {
+                    (e.c0 - mu).max(mu - e.cmin)
+                } else {
+                    0.0
+                };
+                let emu = (e.dual / e.sd).max(e.primal).max(cmu / e.sc);
                 if emu > 10.0 * mu || mu <= opts.mu_min {
                     break;
                 }
@@ -873,12 +846,6 @@ impl Solver {
                 }
                 mu = new_mu;
                 changed = true;
-                let cmu2 = if cmin.is_finite() {
-                    (c0 - mu).max(mu - cmin)
-                } else {
-                    0.0
-                };
-                emu = (dual / sd).max(primal).max(cmu2 / sc);
             }
             if changed {
                 filter.entries.clear();
@@ -910,20 +877,13 @@ impl Solver {
             self.slack_steps(mu);
             let tau = (1.0 - mu).max(0.99);
             let (amax, az) = self.max_steps(tau);
-            // directional derivative of phi
             let mut gphi = 0.0;
-            for k in 0..=nn {
-                let n = self.w[k].len();
-                for j in 0..n {
-                    gphi += self.der[k].grad[j] * self.dw[k][j];
+            for s in &self.st {
+                for (g, d) in s.der.grad.iter().zip(&s.dw) {
+                    gphi += g * d;
                 }
-                for i in 0..self.dims[k].ng {
-                    if self.lo[k][i].is_finite() {
-                        gphi -= mu * self.dsl[k][i] / self.sl[k][i];
-                    }
-                    if self.hi[k][i].is_finite() {
-                        gphi -= mu * self.dsu[k][i] / self.su[k][i];
-                    }
+                for j in 0..s.z.len() {
+                    gphi -= mu * s.ds[j] / s.s[j];
                 }
             }
             let phi_now = cost_now - mu * lnsum_now;
@@ -955,10 +915,9 @@ impl Solver {
                             accepted = true;
                             filter.add((1.0 - 1e-5) * theta, phi_now - 1e-8 * theta);
                         }
-                        // Numerically tiny changes: accept.
                         if !accepted
                             && theta < 1e-12
-                            && (pt - phi_now).abs() <= 1e-14 * phi_now.abs().max(1.0)
+                            && (pt - phi_now).abs() <= 1e-13 * phi_now.abs().max(1.0)
                         {
                             accepted = true;
                         }
@@ -996,7 +955,7 @@ impl Solver {
             } else {
                 ls_fail = 0;
             }
-            if std::env::var_os("ECODRIVE_TRACE").is_some() {
+            if trace {
                 eprintln!(
                     "TRACE   alpha {alpha:.2e} amax {amax:.2e} az {az:.2e} delta {delta:.1e}"
                 );
@@ -1017,40 +976,52 @@ impl Solver {
         t0: Instant,
         use_best: bool,
     ) -> SolveResult {
-        let w = if use_best {
-            self.best_w.clone()
-        } else {
-            self.w.clone()
-        };
-        let (dual, primal, _, c0, _, _, _) = self.errors(mu);
+        let e = self.errors();
+        let inv = 1.0 / self.obj_scale;
         let mut objective = 0.0;
-        for (k, wk) in w.iter().enumerate() {
-            objective += match prob.eval_values(k, wk, &mut self.valt[k]) {
-                Ok(()) => self.valt[k].cost,
+        let mut w = Vec::with_capacity(self.nn + 1);
+        let mut lam = Vec::with_capacity(self.nn + 1);
+        let mut z_lo = Vec::with_capacity(self.nn + 1);
+        let mut z_hi = Vec::with_capacity(self.nn + 1);
+        for (k, s) in self.st.iter_mut().enumerate() {
+            let wk = if use_best {
+                s.best_w.clone()
+            } else {
+                s.w.clone()
+            };
+            objective += match prob.eval_values(k, &wk, &mut s.valt) {
+                Ok(()) => s.valt.cost,
                 Err(_) => f64::NAN,
             };
+            w.push(wk);
+            lam.push(s.lam.iter().map(|v| v * inv).collect());
+            let mut zl = vec![0.0; s.ng];
+            let mut zu = vec![0.0; s.ng];
+            for j in 0..s.z.len() {
+                if s.side_sign[j] > 0.0 {
+                    zl[s.side_row[j]] = s.z[j] * inv;
+                } else {
+                    zu[s.side_row[j]] = s.z[j] * inv;
+                }
+            }
+            z_lo.push(zl);
+            z_hi.push(zu);
         }
         SolveResult {
             status,
             iterations: iter,
             objective,
-            primal_inf: primal,
-            dual_inf: dual,
-            compl: c0,
+            primal_inf: e.primal,
+            dual_inf: e.dual * inv,
+            compl: e.c0 * inv,
             mu,
             w,
-            lam: scale_all(&self.lam, 1.0 / self.obj_scale),
-            z_lo: scale_all(&self.zl, 1.0 / self.obj_scale),
-            z_hi: scale_all(&self.zu, 1.0 / self.obj_scale),
+            lam,
+            z_lo,
+            z_hi,
             solve_time_s: t0.elapsed().as_secs_f64(),
         }
     }
-}
-
-fn scale_all(v: &[Vec<f64>], s: f64) -> Vec<Vec<f64>> {
-    v.iter()
-        .map(|r| r.iter().map(|x| x * s).collect())
-        .collect()
 }
 
 fn all_finite(v: &[f64]) -> bool {

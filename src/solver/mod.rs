@@ -82,6 +82,12 @@ pub trait OcpProblem {
     fn initial_state(&self, x0: &mut [f64]);
     /// Bounds of stage `k`'s rows (use ±∞ for a missing side).
     fn bounds(&self, k: usize, lo: &mut [f64], hi: &mut [f64]);
+    /// Structural sparsity of stage `k`'s constraint Jacobian: for each row,
+    /// the columns of `w_k` that may be nonzero. `None` means dense.
+    fn jacobian_pattern(&self, k: usize) -> Option<Vec<Vec<usize>>> {
+        let _ = k;
+        None
+    }
     /// Evaluate values of stage `k` at `w = (x_k, u_k)`.
     fn eval_values(&self, k: usize, w: &[f64], out: &mut StageValues) -> Result<(), EvalError>;
     /// Evaluate values, first derivatives and the Hessian of the stage
