@@ -3,6 +3,7 @@
 mod baseline;
 mod config;
 mod motors;
+pub mod ocp;
 pub mod scenario;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +33,8 @@ pub enum Command {
     Config(config::ConfigArgs),
     /// Traffic scenarios: list, show, check, plot, import from SUMO.
     Scenario(scenario::ScenarioArgs),
+    /// Optimal control problem instances: solve, benchmark.
+    Ocp(ocp::OcpArgs),
 }
 
 /// Run a parsed command line.
@@ -42,6 +45,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Baseline(a) => baseline::run(&cfg, a),
         Command::Config(a) => config::run(&cfg, a),
         Command::Scenario(a) => scenario::run(a).map(|()| ExitCode::SUCCESS),
+        Command::Ocp(a) => ocp::run(a).map(|()| ExitCode::SUCCESS),
     }
 }
 
