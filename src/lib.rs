@@ -27,6 +27,10 @@
 //! - [`solver`] — the structure-exploiting interior-point OCP solver.
 //! - [`ocp`] — the eco-driving optimal control problem and its interchange
 //!   format.
+//! - [`mpc`] — the model predictive controller: prediction, signal
+//!   windows, OCP assembly, fallback.
+//! - [`sim`] — the closed loop (plant, split layer, safety layer) and its
+//!   metrics.
 //! - [`report`] — figures.
 #![warn(missing_docs)]
 
@@ -36,9 +40,11 @@ pub mod cycles;
 pub mod error;
 pub mod maps;
 pub mod models;
+pub mod mpc;
 pub mod ocp;
 pub mod report;
 pub mod scenario;
+pub mod sim;
 pub mod solver;
 
 pub use error::Error;

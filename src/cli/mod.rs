@@ -4,6 +4,7 @@ mod baseline;
 mod config;
 mod motors;
 pub mod ocp;
+mod run;
 pub mod scenario;
 
 use clap::{Parser, Subcommand};
@@ -35,6 +36,8 @@ pub enum Command {
     Scenario(scenario::ScenarioArgs),
     /// Optimal control problem instances: solve, benchmark.
     Ocp(ocp::OcpArgs),
+    /// One closed-loop MPC run on a scenario: time series, summary, figures.
+    Run(run::RunArgs),
 }
 
 /// Run a parsed command line.
@@ -46,6 +49,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Config(a) => config::run(&cfg, a),
         Command::Scenario(a) => scenario::run(a).map(|()| ExitCode::SUCCESS),
         Command::Ocp(a) => ocp::run(a).map(|()| ExitCode::SUCCESS),
+        Command::Run(a) => run::run_cmd(&cfg, a),
     }
 }
 

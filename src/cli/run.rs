@@ -1,0 +1,115 @@
+//! `ecodrive run`: one closed-loop run on a scenario, with its time series,
+//! summary and figures.
+
+use anyhow::Context;
+use ecodrive::config::VehicleConfig;
+use ecodrive::models::Plant;
+use ecodrive::sim::metrics::{summarize, Summary};
+use ecodrive::sim::{run, SimOptions, SimResult, SplitMode};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Arguments of `ecodrive run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Built-in scenario name (see `ecodrive scenario list`) or scenario file.
+    #[arg(long, default_value = "analog-11084")]
+    pub scenario: String,
+    /// Output directory (timeseries.csv, summary.json, figures).
+    #[arg(long, default_value = "out/run")]
+    pub out: PathBuf,
+    /// Apply the OCP's planned split instead of re-splitting the planned
+    /// total torque on the plant maps.
+    #[arg(long)]
+    pub planned_split: bool,
+    /// Turn the safety layer off (for studies; counts still reported).
+    #[arg(long)]
+    pub no_safety: bool,
+    /// Write the OCP instance (`ecodrive-ocp/1`) of these update indices to the output directory.
+    #[arg(long, value_name = "K", num_args = 1..)]
+    pub export_ocp: Vec<usize>,
+    /// Skip the figures.
+    #[arg(long)]
+    pub no_figures: bool,
+}
+
+/// Simulation options from the command line.
+pub fn sim_options(planned_split: bool, no_safety: bool) -> SimOptions {
+    SimOptions {
+        split: if planned_split {
+            SplitMode::Planned
+        } else {
+            SplitMode::Resplit
+        },
+        safety: !no_safety,
+        ..SimOptions::default()
+    }
+}
+
+/// Print the readable summary table.
+pub fn print_summary(s: &Summary) {
+    println!(
+        "scenario {} — {:.1} s trip, {:.0} m segment",
+        s.scenario, s.duration_s, s.segment_m
+    );
+    println!(
+        "  energy      ego {:>7.1} Wh/km   lead {:>7.1} Wh/km   saving {:>5.1} %   R_SOC {:>5.1} %",
+        s.ego_wh_per_km, s.lead_wh_per_km, s.segment_saving_pct, s.r_soc_pct
+    );
+    println!(
+        "  split       R_m applied {:>5.2} %   planned {:>5.2} %   instantaneous optimum {:>5.2} %",
+        s.r_m_pct, s.r_m_planned_pct, s.r_m_instantaneous_pct
+    );
+    println!("  safety      collisions {}   red crossings {}   yellow {}   min gap {:.2} m   min headway {:.2} s   min TTC {:.2} s", s.collisions, s.red_crossings, s.yellow_crossings, s.min_gap_m, s.min_time_headway_s, s.min_ttc_s);
+    println!(
+        "  comfort     max |a| {:.2} m/s²   jerk RMS {:.2} / max {:.2} m/s³   travel time {:.1} s",
+        s.accel_max_abs_mps2, s.jerk_rms_mps3, s.jerk_max_mps3, s.travel_time_s
+    );
+    println!("  solver      {} updates   solve mean {:.2} ms  median {:.2}  p95 {:.2}  max {:.2} ms   iterations mean {:.1} max {}   candidates {:.2}", s.updates, 1e3 * s.solve_time_mean_s, 1e3 * s.solve_time_median_s, 1e3 * s.solve_time_p95_s, 1e3 * s.solve_time_max_s, s.iterations_mean, s.iterations_max, s.candidates_mean);
+    println!("  fallbacks   {} (shifted plan {}, car-following {})   failures {}   safety interventions {} ({} steps)", s.fallbacks, s.fallbacks_shifted, s.fallbacks_car_following, s.solver_failures, s.safety_interventions, s.safety_steps);
+}
+
+/// Write timeseries.csv and summary.json of a run into `dir`.
+pub fn write_outputs(dir: &Path, res: &SimResult, s: &Summary) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let ts = dir.join("timeseries.csv");
+    let mut w = csv::Writer::from_path(&ts).with_context(|| format!("writing {}", ts.display()))?;
+    for r in &res.steps {
+        w.serialize(r)?;
+    }
+    w.flush()?;
+    let sj = dir.join("summary.json");
+    std::fs::write(&sj, serde_json::to_string_pretty(s)?)
+        .with_context(|| format!("writing {}", sj.display()))?;
+    let uj = dir.join("updates.csv");
+    let mut w = csv::Writer::from_path(&uj)?;
+    for u in &res.updates {
+        w.serialize(u)?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// Run `ecodrive run`.
+pub fn run_cmd(cfg: &VehicleConfig, args: RunArgs) -> anyhow::Result<ExitCode> {
+    let plant = Plant::from_config(cfg)?;
+    let sur = plant
+        .drivetrain
+        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let sc = ecodrive::scenario::load(&args.scenario)?;
+    let opts = sim_options(args.planned_split, args.no_safety);
+    let res = run(cfg, &plant, &sur, &sc, &opts);
+    let s = summarize(cfg, &plant, &sc, &res);
+    write_outputs(&args.out, &res, &s)?;
+    if !args.no_figures {
+        ecodrive::report::run_plots::draw_all(&plant, &sc, &res, &args.out)?;
+    }
+    print_summary(&s);
+    println!("wrote {}", args.out.display());
+    let ok = s.collisions == 0 && s.red_crossings == 0;
+    Ok(if ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}

@@ -1,0 +1,159 @@
+//! Assemble one MPC update's OCP (`ecodrive-ocp/1`) from the vehicle
+//! models, the battery state and a prediction.
+
+use super::prediction::Prediction;
+use crate::config::VehicleConfig;
+use crate::maps::{MotorMap, Polynomial};
+use crate::models::drivetrain::Surrogates;
+use crate::models::Plant;
+use crate::ocp::instance::{
+    Battery, CarFollowing, Envelope, Horizon, Initial, Lead, Limits, Motor, MotorPoly, Motors,
+    OcpInstance, OcpOptions, PolyKind, Vehicle, Weights,
+};
+use crate::scenario::Scenario;
+
+/// The measured state at an update.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measured {
+    /// Front-bumper position, m.
+    pub d_m: f64,
+    /// Speed, m/s.
+    pub v_mps: f64,
+    /// State of charge, fraction.
+    pub soc: f64,
+    /// Front torque applied now, N·m.
+    pub t_front_nm: f64,
+    /// Rear torque applied now, N·m.
+    pub t_rear_nm: f64,
+}
+
+fn motor(poly: &Polynomial, map: &MotorMap) -> Motor {
+    Motor {
+        poly: MotorPoly {
+            kind: match poly.kind {
+                crate::maps::PolyKind::Loss => PolyKind::Loss,
+                crate::maps::PolyKind::Power => PolyKind::Power,
+            },
+            omega_scale: poly.omega_scale,
+            torque_scale: poly.torque_scale,
+            terms: poly
+                .terms
+                .iter()
+                .map(|t| [t.a as f64, t.b as f64, t.c])
+                .collect(),
+        },
+        envelope: Envelope {
+            omega: map.envelope.omega.clone(),
+            t_max: map.envelope.t_max.clone(),
+            t_min: map.envelope.t_min.clone(),
+        },
+    }
+}
+
+/// Build the instance. Speed limit and grade are taken along the
+/// position the car would reach cruising at its current speed (the OCP
+/// needs them per step, before it has chosen positions); the speed limit is
+/// the minimum over the stretch up to that position, so it is never
+/// optimistic.
+pub fn build_instance(
+    cfg: &VehicleConfig,
+    plant: &Plant,
+    sur: &Surrogates,
+    sc: &Scenario,
+    x: &Measured,
+    pred: &Prediction,
+    bounds: (&[Option<f64>], &[Option<f64>]),
+) -> OcpInstance {
+    let c = &cfg.controller;
+    let n = cfg.horizon_steps();
+    let dt = c.dt_s;
+    let veh = &cfg.vehicle;
+    let bat = &plant.battery;
+    let v_lim = c.v_max_mps;
+    let mut v_max = Vec::with_capacity(n + 1);
+    let mut grade = Vec::with_capacity(n);
+    let mut lim_so_far = sc.speed_limit_at(x.d_m).min(v_lim);
+    for k in 0..=n {
+        let d_ahead = x.d_m + x.v_mps.max(1.0) * k as f64 * dt;
+        lim_so_far = lim_so_far.min(sc.speed_limit_at(d_ahead).min(v_lim));
+        v_max.push(lim_so_far.max(0.0));
+        if k < n {
+            grade.push(sc.grade_at(d_ahead));
+        }
+    }
+    // The measured speed may exceed a limit that starts now (never by
+    // planning); keep the first bound feasible.
+    v_max[0] = v_max[0].max(x.v_mps);
+    OcpInstance {
+        format: "ecodrive-ocp/1".into(),
+        horizon: Horizon { n, dt },
+        vehicle: Vehicle {
+            mass: veh.mass_kg,
+            g: veh.gravity_mps2,
+            mu_r: veh.rolling_resistance,
+            k_w: veh.k_w(),
+            ratio: veh.ratio_per_m,
+            v_eps: veh.v_eps_mps,
+        },
+        battery: Battery {
+            u_oc: bat.ocv_v(x.soc),
+            r_b: bat.resistance_ohm(x.soc),
+            capacity_as: bat.capacity_as(),
+            p_aux: bat.params.aux_power_w,
+            p_min: bat.charge_limit_w(),
+            p_max: bat.discharge_limit_w(x.soc),
+        },
+        motors: Motors {
+            front: motor(&sur.front, &plant.drivetrain.front),
+            rear: motor(&sur.rear, &plant.drivetrain.rear),
+        },
+        limits: Limits {
+            a_min: c.a_min_mps2,
+            a_max: c.a_max_mps2,
+            f_brake_max: veh.brake_force_max_n,
+            torque_rate_max: c.torque_rate_max_nmps,
+            omega_max: veh.omega_max_radps,
+            v_max,
+        },
+        car_following: CarFollowing {
+            d_min: c.d_min_m,
+            d_max: c.d_max_m,
+            h_min: c.h_min_s,
+            h_head: c.h_head_s,
+            gap_hard_min: Some(c.gap_hard_min_m),
+        },
+        weights: Weights {
+            w1: c.weights.w1,
+            w2: c.weights.w2,
+            w3: c.weights.w3,
+            w4: c.weights.w4,
+            w5: c.weights.w5,
+            w6: c.weights.w6,
+        },
+        initial: Initial {
+            d: x.d_m,
+            v: x.v_mps,
+            soc: x.soc,
+            t_front: x.t_front_nm,
+            t_rear: x.t_rear_nm,
+        },
+        lead: Lead {
+            d: pred.rear_m.clone(),
+            v: pred.v_mps.clone(),
+        },
+        grade,
+        position_upper: bounds
+            .0
+            .iter()
+            .any(Option::is_some)
+            .then(|| bounds.0.to_vec()),
+        position_lower: bounds
+            .1
+            .iter()
+            .any(Option::is_some)
+            .then(|| bounds.1.to_vec()),
+        options: OcpOptions {
+            same_sign_torques: true,
+        },
+    }
+}

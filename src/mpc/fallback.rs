@@ -1,0 +1,66 @@
+//! The safe car-following law used when no plan is available: the
+//! Intelligent Driver Model (Treiber et al., 2000) with the controller's
+//! limits, treating a red (or yellow) stop line ahead as a stopped vehicle
+//! when the car can still stop before it, and the 1:1 rule-based split.
+
+use crate::config::VehicleConfig;
+use crate::models::{Plant, PlantInput};
+use crate::scenario::{Scenario, SignalState};
+
+/// Acceleration of the car-following law, m/s².
+///
+/// `gap_m` is the bumper gap to the lead, `v_mps` the ego's and
+/// `v_lead_mps` the lead's speed.
+pub fn idm_accel(cfg: &VehicleConfig, v_mps: f64, gap_m: f64, v_lead_mps: f64) -> f64 {
+    let c = &cfg.controller;
+    let (a, b) = (c.a_max_mps2.min(1.5), 2.0);
+    let v0 = c.v_max_mps.max(0.1);
+    let s0 = c.d_min_m + c.gap_hard_min_m + 1.0;
+    let t_head = 1.5;
+    let s_star =
+        s0 + (v_mps * t_head + v_mps * (v_mps - v_lead_mps) / (2.0 * (a * b).sqrt())).max(0.0);
+    let s = gap_m.max(0.1);
+    (a * (1.0 - (v_mps / v0).powi(4) - (s_star / s).powi(2))).clamp(c.a_min_mps2, c.a_max_mps2)
+}
+
+/// Inputs of the car-following law at time `t_s` for the ego at `d_m`
+/// (front bumper) with speed `v_mps`, behind a lead whose rear bumper is at
+/// `lead_rear_m` moving at `v_lead_mps`; the split is the 1:1 rule.
+#[allow(clippy::too_many_arguments)]
+pub fn car_following_input(
+    cfg: &VehicleConfig,
+    plant: &Plant,
+    sc: &Scenario,
+    t_s: f64,
+    d_m: f64,
+    v_mps: f64,
+    lead_rear_m: f64,
+    v_lead_mps: f64,
+) -> PlantInput {
+    let mut a = idm_accel(cfg, v_mps, lead_rear_m - d_m, v_lead_mps);
+    // A stop line ahead that is not green, and that the car can still stop
+    // before at the controller's deceleration bound, acts as a stopped car.
+    let decel = -cfg.controller.a_min_mps2;
+    for s in &sc.signals {
+        let dist = s.stop_line_m - d_m;
+        if dist <= 0.0 || dist > 200.0 {
+            continue;
+        }
+        if s.state_at(t_s) != SignalState::Green && v_mps * v_mps / (2.0 * decel) <= dist {
+            a = a.min(idm_accel(
+                cfg,
+                v_mps,
+                dist + cfg.controller.d_min_m + cfg.controller.gap_hard_min_m,
+                0.0,
+            ));
+        }
+    }
+    let grade = sc.grade_at(d_m);
+    let force = plant.vehicle.required_force_n(v_mps, a, grade);
+    let split = plant.drivetrain.rule_split(v_mps, force);
+    PlantInput {
+        t_front_nm: split.t_front_nm,
+        t_rear_nm: split.t_rear_nm,
+        brake_n: split.brake_n,
+    }
+}

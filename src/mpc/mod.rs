@@ -1,0 +1,301 @@
+//! The eco-driving model predictive controller (SPEC §5–6).
+//!
+//! At each update (every `update_interval_s`) the controller measures
+//! d, v, SOC and the torques applied now, reads `U_oc` and `R_b` from the
+//! battery state, predicts the lead over the horizon, enumerates the
+//! signal-window candidates ([`windows`]), solves each candidate's OCP
+//! ([`crate::ocp`]) warm-started from the previous solution shifted by the
+//! update interval, and keeps the cheapest successful plan. A failed or
+//! late update falls back to the shifted previous plan, then to a safe
+//! car-following law with the rule-based split ([`fallback`]); every
+//! fallback is counted.
+
+pub mod build;
+pub mod fallback;
+pub mod prediction;
+pub mod windows;
+
+use crate::config::VehicleConfig;
+use crate::models::drivetrain::Surrogates;
+use crate::models::{Plant, PlantInput};
+use crate::ocp::solve::{shift, solve_instance, PrimalDual, SolveOptions};
+use crate::ocp::OcpInstance;
+use crate::scenario::Scenario;
+use build::{build_instance, Measured};
+use prediction::Prediction;
+use serde::Serialize;
+use std::time::Instant;
+use windows::{candidates, Kinematics};
+
+/// Where the inputs of the current plan come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlanSource {
+    /// This update's OCP solution.
+    Mpc,
+    /// The previous plan, shifted (this update failed).
+    ShiftedPlan,
+    /// The car-following law (no usable plan).
+    CarFollowing,
+}
+
+/// The plan the plant executes until the next update.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// Time of the plan's first step, s.
+    pub t0_s: f64,
+    /// Planned inputs per step (empty for the car-following law).
+    pub inputs: Vec<PlantInput>,
+    /// Origin of the plan.
+    pub source: PlanSource,
+}
+
+impl Plan {
+    /// Planned input at time `t_s`, if the plan covers it.
+    pub fn input_at(&self, t_s: f64, dt_s: f64) -> Option<PlantInput> {
+        let k = ((t_s - self.t0_s) / dt_s + 1e-6).floor();
+        if k < 0.0 {
+            return None;
+        }
+        self.inputs.get(k as usize).copied()
+    }
+}
+
+/// What happened at one update.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UpdateRecord {
+    /// Update time, s.
+    pub t_s: f64,
+    /// Status of the chosen candidate's solve (or of the last tried).
+    pub status: String,
+    /// Wall time of all candidate solves of this update, s.
+    pub solve_time_s: f64,
+    /// Interior-point iterations over all candidates.
+    pub iterations: usize,
+    /// Candidates solved.
+    pub candidates: usize,
+    /// Label of the chosen window combination.
+    pub chosen: String,
+    /// Objective of the chosen plan.
+    pub objective: f64,
+    /// Plan source after this update.
+    pub source: PlanSource,
+    /// The hard no-overlap row could not be met by any candidate (the
+    /// least-violating plan was used or a fallback acted).
+    pub hard_gap_infeasible: bool,
+}
+
+/// Controller settings not in the preset.
+#[derive(Debug, Clone)]
+pub struct MpcOptions {
+    /// OCP solve options (per candidate).
+    pub solve: SolveOptions,
+    /// Test hook: updates (by index) whose solve is treated as failed.
+    pub inject_failures: Vec<usize>,
+}
+
+impl Default for MpcOptions {
+    fn default() -> Self {
+        Self {
+            solve: SolveOptions {
+                max_time_s: 0.5,
+                ..SolveOptions::default()
+            },
+            inject_failures: Vec::new(),
+        }
+    }
+}
+
+/// The MPC controller.
+pub struct Mpc<'a> {
+    cfg: &'a VehicleConfig,
+    plant: &'a Plant,
+    surrogates: &'a Surrogates,
+    opts: MpcOptions,
+    warm: Option<PrimalDual>,
+    plan: Option<Plan>,
+    updates: usize,
+    /// The last update's OCP instance of the chosen candidate (for export).
+    pub last_instance: Option<OcpInstance>,
+}
+
+impl<'a> Mpc<'a> {
+    /// A controller for `cfg` driving `plant`, planning with `surrogates`.
+    pub fn new(
+        cfg: &'a VehicleConfig,
+        plant: &'a Plant,
+        surrogates: &'a Surrogates,
+        opts: MpcOptions,
+    ) -> Self {
+        Self {
+            cfg,
+            plant,
+            surrogates,
+            opts,
+            warm: None,
+            plan: None,
+            updates: 0,
+            last_instance: None,
+        }
+    }
+
+    /// Forget the warm start and the plan (after a safety intervention).
+    pub fn reset(&mut self) {
+        self.warm = None;
+        self.plan = None;
+    }
+
+    /// The OCP instances of all candidates at an update (for export/tests).
+    pub fn instances(
+        &self,
+        sc: &Scenario,
+        t_s: f64,
+        x: &Measured,
+        pred: &Prediction,
+    ) -> Vec<(String, OcpInstance)> {
+        let c = &self.cfg.controller;
+        let n = self.cfg.horizon_steps();
+        let kin = Kinematics {
+            d0: x.d_m,
+            v0: x.v_mps,
+            decel: -c.a_min_mps2,
+            accel: c.a_max_mps2,
+            v_max: c.v_max_mps,
+        };
+        let mut cands = candidates(
+            sc,
+            t_s,
+            n,
+            c.dt_s,
+            &kin,
+            &pred.rear_m,
+            c.gap_hard_min_m,
+            c.yellow_is_red,
+        );
+        if cands.is_empty() {
+            // Dilemma zone: no window is reachable with yellow as red; allow
+            // crossing on yellow (never on red).
+            cands = candidates(
+                sc,
+                t_s,
+                n,
+                c.dt_s,
+                &kin,
+                &pred.rear_m,
+                c.gap_hard_min_m,
+                false,
+            );
+        }
+        cands
+            .iter()
+            .map(|cand| {
+                (
+                    cand.label(sc),
+                    build_instance(
+                        self.cfg,
+                        self.plant,
+                        self.surrogates,
+                        sc,
+                        x,
+                        pred,
+                        (&cand.upper, &cand.lower),
+                    ),
+                )
+            })
+            .collect()
+    }
+
+    /// One MPC update at time `t_s` from the measured state `x`.
+    pub fn update(
+        &mut self,
+        sc: &Scenario,
+        t_s: f64,
+        x: &Measured,
+        pred: &Prediction,
+    ) -> (Plan, UpdateRecord) {
+        let t0 = Instant::now();
+        let c = &self.cfg.controller;
+        let shift_steps = (c.update_interval_s / c.dt_s).round() as usize;
+        let warm = self.warm.as_ref().map(|pd| shift(pd, shift_steps));
+        let inject = self.opts.inject_failures.contains(&self.updates);
+        self.updates += 1;
+        let mut best: Option<(f64, String, crate::ocp::solve::OcpResult, OcpInstance)> = None;
+        let mut least_bad: Option<(f64, String, crate::ocp::solve::OcpResult, OcpInstance)> = None;
+        let (mut iterations, mut n_cand) = (0, 0);
+        let mut last_status = String::from("no_candidate");
+        for (label, inst) in self.instances(sc, t_s, x, pred) {
+            n_cand += 1;
+            let res = solve_instance(&inst, &self.opts.solve, warm.as_ref());
+            iterations += res.iterations;
+            last_status = res.status.as_str().to_string();
+            if res.status.is_success() && !inject {
+                if best.as_ref().is_none_or(|b| res.objective < b.0) {
+                    best = Some((res.objective, label, res, inst));
+                }
+            } else if least_bad.as_ref().is_none_or(|b| res.max_violation < b.0) {
+                least_bad = Some((res.max_violation, label, res, inst));
+            }
+        }
+        let solve_time_s = t0.elapsed().as_secs_f64();
+        let (plan, status, chosen, objective, hard_gap_infeasible) = match best {
+            Some((obj, label, res, inst)) => {
+                let plan = Plan {
+                    t0_s: t_s,
+                    inputs: res
+                        .traj
+                        .u
+                        .iter()
+                        .map(|u| PlantInput {
+                            t_front_nm: u[0],
+                            t_rear_nm: u[1],
+                            brake_n: u[2],
+                        })
+                        .collect(),
+                    source: PlanSource::Mpc,
+                };
+                self.warm = Some(res.primal_dual.clone());
+                self.last_instance = Some(inst);
+                (plan, res.status.as_str().to_string(), label, obj, false)
+            }
+            None => {
+                self.warm = least_bad.as_ref().map(|b| b.2.primal_dual.clone());
+                let hard_gap = least_bad.is_some();
+                let status = if inject {
+                    "injected_failure".to_string()
+                } else {
+                    last_status
+                };
+                // Fallback 1: the previous plan shifted, if it still covers an interval.
+                let dt = c.dt_s;
+                let fallback = self.plan.as_ref().and_then(|p| {
+                    let k0 = ((t_s - p.t0_s) / dt).round() as usize;
+                    (p.source != PlanSource::CarFollowing && p.inputs.len() >= k0 + shift_steps)
+                        .then(|| Plan {
+                            t0_s: t_s,
+                            inputs: p.inputs[k0..].to_vec(),
+                            source: PlanSource::ShiftedPlan,
+                        })
+                });
+                let plan = fallback.unwrap_or(Plan {
+                    t0_s: t_s,
+                    inputs: Vec::new(),
+                    source: PlanSource::CarFollowing,
+                });
+                (plan, status, "fallback".to_string(), f64::NAN, hard_gap)
+            }
+        };
+        self.plan = Some(plan.clone());
+        let rec = UpdateRecord {
+            t_s,
+            status,
+            solve_time_s,
+            iterations,
+            candidates: n_cand,
+            chosen,
+            objective,
+            source: plan.source,
+            hard_gap_infeasible,
+        };
+        (plan, rec)
+    }
+}

@@ -1,0 +1,233 @@
+//! Signal windows (SPEC §5): which green window the car aims for at each
+//! intersection inside the horizon, as position bounds of the OCP.
+//!
+//! A *window* is a maximal interval in which the light is passable for
+//! planning (green; yellow too if `yellow_is_red` is false). Choosing window
+//! `[g, r)` of the stop line at `s` means: the ego's front stays at or
+//! behind `s` at every sample `t_k < g + dt` (so the crossing happens after
+//! `g`), and is past `s` at every sample `t_k ≥ r` (the crossing is
+//! complete by `r`). Choosing "later" keeps the front behind `s` over the
+//! whole horizon. Each intersection in reach gets its windows; the
+//! candidates are their consistent combinations (crossings in route order)
+//! that survive a kinematic screen.
+
+use crate::scenario::{Scenario, SignalState};
+
+/// A passable interval of one signal, absolute times, s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    /// Opening time, s.
+    pub start_s: f64,
+    /// Closing time, s (∞ if open beyond the recorded timeline).
+    pub end_s: f64,
+}
+
+/// The choice made at one intersection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Choice {
+    /// Cross in this window.
+    Cross(Window),
+    /// Stay behind the stop line over the whole horizon.
+    Later,
+}
+
+/// One candidate: a choice per relevant intersection, and the bounds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Candidate {
+    /// (signal index, stop line m, choice) per relevant intersection.
+    pub choices: Vec<(usize, f64, Choice)>,
+    /// Upper position bounds at k = 0..n (None: no bound), m.
+    pub upper: Vec<Option<f64>>,
+    /// Lower position bounds at k = 0..n, m.
+    pub lower: Vec<Option<f64>>,
+}
+
+impl Candidate {
+    /// A short label, e.g. `S3@42.0s|S4:later`.
+    pub fn label(&self, sc: &Scenario) -> String {
+        if self.choices.is_empty() {
+            return "no signal".into();
+        }
+        self.choices
+            .iter()
+            .map(|(i, _, c)| match c {
+                Choice::Cross(w) => format!("{}@{:.0}s", sc.signals[*i].id, w.start_s),
+                Choice::Later => format!("{}:later", sc.signals[*i].id),
+            })
+            .collect::<Vec<_>>()
+            .join("|")
+    }
+}
+
+/// Passable windows of signal `i` overlapping `[t0, t1]`.
+pub fn windows(sc: &Scenario, i: usize, t0: f64, t1: f64, yellow_is_red: bool) -> Vec<Window> {
+    let passable = |s: SignalState| match s {
+        SignalState::Green => true,
+        SignalState::Yellow => !yellow_is_red,
+        _ => false,
+    };
+    let mut out: Vec<Window> = Vec::new();
+    let ivs = &sc.signals[i].intervals;
+    for (j, iv) in ivs.iter().enumerate() {
+        if !passable(iv.state) {
+            continue;
+        }
+        // Open-ended if it is the last interval of the timeline.
+        let end = if j + 1 == ivs.len() {
+            f64::INFINITY
+        } else {
+            iv.end_s
+        };
+        if end < t0 || iv.start_s > t1 {
+            continue;
+        }
+        match out.last_mut() {
+            Some(w) if (w.end_s - iv.start_s).abs() < 1e-9 => w.end_s = end,
+            _ => out.push(Window {
+                start_s: iv.start_s,
+                end_s: end,
+            }),
+        }
+    }
+    // Before the timeline starts, treat the first state as holding.
+    out
+}
+
+/// Kinematic data for screening.
+#[derive(Debug, Clone, Copy)]
+pub struct Kinematics {
+    /// Ego front position now, m.
+    pub d0: f64,
+    /// Ego speed now, m/s.
+    pub v0: f64,
+    /// Deceleration bound (positive), m/s².
+    pub decel: f64,
+    /// Acceleration bound, m/s².
+    pub accel: f64,
+    /// Speed limit, m/s.
+    pub v_max: f64,
+}
+
+impl Kinematics {
+    /// Furthest reachable position after `t` s (full acceleration to v_max).
+    pub fn d_far(&self, t: f64) -> f64 {
+        let t_acc = ((self.v_max - self.v0) / self.accel).max(0.0);
+        if t <= t_acc {
+            self.d0 + self.v0 * t + 0.5 * self.accel * t * t
+        } else {
+            self.d0 + self.v0 * t_acc + 0.5 * self.accel * t_acc * t_acc + self.v_max * (t - t_acc)
+        }
+    }
+    /// Nearest position after `t` s (full braking to a stop).
+    pub fn d_near(&self, t: f64) -> f64 {
+        let t_stop = self.v0 / self.decel;
+        let tt = t.min(t_stop);
+        self.d0 + self.v0 * tt - 0.5 * self.decel * tt * tt
+    }
+}
+
+/// Build the candidates at time `t0_s` for an `n`-step horizon of `dt_s`.
+/// `lead_rear` is the predicted lead rear bumper (k = 0..n) and `gap_hard`
+/// the hard minimum gap, used to screen out crossings the lead blocks.
+#[allow(clippy::too_many_arguments)]
+pub fn candidates(
+    sc: &Scenario,
+    t0_s: f64,
+    n: usize,
+    dt_s: f64,
+    kin: &Kinematics,
+    lead_rear: &[f64],
+    gap_hard: f64,
+    yellow_is_red: bool,
+) -> Vec<Candidate> {
+    let horizon = n as f64 * dt_s;
+    let t_end = t0_s + horizon;
+    let reach = kin.d_far(horizon);
+    // Intersections ahead within reach, in route order.
+    let mut relevant: Vec<(usize, f64)> = sc
+        .signals
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.stop_line_m > kin.d0 && s.stop_line_m <= reach)
+        .map(|(i, s)| (i, s.stop_line_m))
+        .collect();
+    relevant.sort_by(|a, b| a.1.total_cmp(&b.1));
+    // Choices per intersection.
+    let per: Vec<Vec<Choice>> = relevant
+        .iter()
+        .map(|&(i, _)| {
+            let mut c: Vec<Choice> = windows(sc, i, t0_s, t_end, yellow_is_red)
+                .into_iter()
+                .map(Choice::Cross)
+                .collect();
+            c.push(Choice::Later);
+            c
+        })
+        .collect();
+    // Cartesian product, keeping route order of the crossing times.
+    let mut combos: Vec<Vec<Choice>> = vec![vec![]];
+    for choices in &per {
+        let mut next = Vec::new();
+        for combo in &combos {
+            for &c in choices {
+                // Once an intersection is "later", every further one is too;
+                // a further crossing cannot close before the previous opens.
+                let ok = match (combo.last(), c) {
+                    (Some(Choice::Later), Choice::Cross(_)) => false,
+                    (Some(Choice::Cross(p)), Choice::Cross(w)) => w.end_s > p.start_s,
+                    _ => true,
+                };
+                if ok {
+                    let mut v = combo.clone();
+                    v.push(c);
+                    next.push(v);
+                }
+            }
+        }
+        combos = next;
+    }
+    let times: Vec<f64> = (0..=n).map(|k| t0_s + k as f64 * dt_s).collect();
+    let mut out = Vec::new();
+    'combo: for combo in combos {
+        let mut upper = vec![None::<f64>; n + 1];
+        let mut lower = vec![None::<f64>; n + 1];
+        let mut choices = Vec::new();
+        for (&(i, s), &c) in relevant.iter().zip(&combo) {
+            choices.push((i, s, c));
+            let (open, close) = match c {
+                Choice::Cross(w) => (w.start_s, w.end_s),
+                Choice::Later => (f64::INFINITY, f64::INFINITY),
+            };
+            // Screen: stay behind s until `open` must be possible ...
+            let t_hold = (open + dt_s - t0_s).min(horizon);
+            if t_hold > 0.0 && kin.d_near(t_hold) > s + 1e-6 {
+                continue 'combo;
+            }
+            // ... and being past s by `close` must be possible, also behind the lead.
+            if close <= t_end {
+                let tc = close - t0_s;
+                if kin.d_far(tc) < s {
+                    continue 'combo;
+                }
+                let kc = ((tc / dt_s).ceil() as usize).min(n);
+                if lead_rear[kc] - gap_hard < s {
+                    continue 'combo;
+                }
+            }
+            for (k, &t) in times.iter().enumerate().skip(1) {
+                if t < open + dt_s - 1e-9 {
+                    upper[k] = Some(upper[k].map_or(s, |u: f64| u.min(s)));
+                }
+                if t >= close - dt_s - 1e-9 {
+                    lower[k] = Some(lower[k].map_or(s, |l: f64| l.max(s)));
+                }
+            }
+        }
+        out.push(Candidate {
+            choices,
+            upper,
+            lower,
+        });
+    }
+    out
+}

@@ -1,0 +1,284 @@
+//! Metrics of a closed-loop run (SPEC §7), as written to `summary.json`.
+
+use super::{is_red, SimResult};
+use crate::baseline::{evaluate_trace, SplitRule};
+use crate::config::VehicleConfig;
+use crate::models::Plant;
+use crate::mpc::PlanSource;
+use crate::scenario::Scenario;
+use serde::Serialize;
+
+/// Summary metrics of one run. Energies are battery terminal energies on
+/// the plant maps.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Lead trip duration (the evaluation period), s.
+    pub duration_s: f64,
+    /// R_SOC = (SOC_e − SOC_p)/(SOC_0 − SOC_p) at the end of the lead's trip, %.
+    pub r_soc_pct: f64,
+    /// Ego SOC at the end of the lead's trip.
+    pub ego_soc_end: f64,
+    /// Lead SOC at the end of its trip (1:1 rule, same car).
+    pub lead_soc_end: f64,
+    /// Same-segment battery energy of the ego, Wh.
+    pub ego_wh: f64,
+    /// Same-segment battery energy of the lead, Wh.
+    pub lead_wh: f64,
+    /// Ego energy per km over the lead's stretch of road, Wh/km.
+    pub ego_wh_per_km: f64,
+    /// Lead energy per km over its trip, Wh/km.
+    pub lead_wh_per_km: f64,
+    /// Saving of the ego over the lead on the same segment, % of the lead's Wh/km.
+    pub segment_saving_pct: f64,
+    /// The ego reached the lead's final position (the segment energy is complete).
+    pub segment_complete: bool,
+    /// Length of the segment, m.
+    pub segment_m: f64,
+    /// Torque-split ablation R_m = (E_rule − E_applied)/E_rule on the ego's own
+    /// total-torque profile (traction energy, plant maps), %.
+    pub r_m_pct: f64,
+    /// The same with the OCP's planned split instead of the applied one, %.
+    pub r_m_planned_pct: f64,
+    /// The instantaneous optimal split's gain over 1:1 on the same profile, %.
+    pub r_m_instantaneous_pct: f64,
+    /// Time the ego took to cover the lead's stretch of road, s.
+    pub travel_time_s: f64,
+    /// Smallest bumper gap, m.
+    pub min_gap_m: f64,
+    /// Smallest time headway gap/v over steps with v > 1 m/s, s.
+    pub min_time_headway_s: f64,
+    /// Smallest time to collision gap/(v_e − v_l) when closing, s.
+    pub min_ttc_s: f64,
+    /// Collisions (episodes of gap ≤ 0).
+    pub collisions: usize,
+    /// Crossings on red.
+    pub red_crossings: usize,
+    /// Crossings on yellow.
+    pub yellow_crossings: usize,
+    /// RMS jerk, m/s³.
+    pub jerk_rms_mps3: f64,
+    /// Largest |jerk|, m/s³.
+    pub jerk_max_mps3: f64,
+    /// Largest |a|, m/s².
+    pub accel_max_abs_mps2: f64,
+    /// MPC updates.
+    pub updates: usize,
+    /// Mean solve time per update (all candidates), s.
+    pub solve_time_mean_s: f64,
+    /// Median solve time per update, s.
+    pub solve_time_median_s: f64,
+    /// 95th percentile solve time per update, s.
+    pub solve_time_p95_s: f64,
+    /// Largest solve time per update, s.
+    pub solve_time_max_s: f64,
+    /// Mean interior-point iterations per update.
+    pub iterations_mean: f64,
+    /// Largest iterations of an update.
+    pub iterations_max: usize,
+    /// Mean candidates solved per update.
+    pub candidates_mean: f64,
+    /// Updates whose solves all failed.
+    pub solver_failures: usize,
+    /// Updates that fell back (shifted plan or car-following law).
+    pub fallbacks: usize,
+    /// Updates that fell back to the shifted previous plan.
+    pub fallbacks_shifted: usize,
+    /// Updates that fell back to the car-following law.
+    pub fallbacks_car_following: usize,
+    /// Safety-layer interventions (episodes).
+    pub safety_interventions: usize,
+    /// Safety-layer steps.
+    pub safety_steps: usize,
+    /// Steps whose inputs the plant clamped.
+    pub clamped_steps: usize,
+}
+
+fn percentile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return 0.0;
+    }
+    let i = ((sorted.len() - 1) as f64 * q).round() as usize;
+    sorted[i]
+}
+
+/// Compute the summary of `res`.
+pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimResult) -> Summary {
+    let dt = cfg.controller.dt_s;
+    let soc0 = cfg.simulation.soc0;
+    // Lead baseline: its recorded speed at the plant step, 1:1 rule.
+    let n_lead = (res.trip_s / dt).round() as usize;
+    let lead_v: Vec<f64> = (0..=n_lead)
+        .map(|k| crate::mpc::prediction::lead_state(sc, k as f64 * dt).v)
+        .collect();
+    let lead_grade: Vec<f64> = (0..n_lead)
+        .map(|k| sc.grade_at(crate::mpc::prediction::lead_state(sc, k as f64 * dt).d))
+        .collect();
+    let (lead_e, _) = evaluate_trace(plant, &lead_v, dt, Some(&lead_grade), soc0, SplitRule::Rule);
+    let lead_soc_end = lead_e.final_soc;
+    let steps = &res.steps;
+    let k_end = n_lead.min(steps.len().saturating_sub(1));
+    let ego_soc_end = if k_end + 1 < steps.len() {
+        steps[k_end].ego_soc
+    } else {
+        steps.last().map_or(soc0, |s| s.ego_soc)
+    };
+    let r_soc_pct = 100.0 * (ego_soc_end - lead_soc_end) / (soc0 - lead_soc_end);
+    // Same segment: ego front from the lead's start to its end position.
+    let d_start = crate::mpc::prediction::lead_state(sc, 0.0).d;
+    let d_end = crate::mpc::prediction::lead_state(sc, res.trip_s).d;
+    let seg = d_end - d_start;
+    let mut ego_j = 0.0;
+    let mut t_in = None;
+    let mut t_out = None;
+    for s in steps {
+        if s.ego_d_m >= d_start && s.ego_d_m < d_end {
+            ego_j += s.p_bat_w * dt;
+            t_in.get_or_insert(s.t_s);
+        }
+        if s.ego_d_m >= d_end && t_out.is_none() {
+            t_out = Some(s.t_s);
+        }
+    }
+    let last = steps.last();
+    let segment_complete =
+        t_out.is_some() || last.is_some_and(|s| s.ego_d_m + s.ego_v_mps * dt >= d_end);
+    let t_out = t_out.unwrap_or_else(|| last.map_or(0.0, |s| s.t_s + dt));
+    let ego_wh = ego_j / 3600.0;
+    let lead_wh = lead_e.kwh * 1000.0;
+    let per_km = |wh: f64| if seg > 0.0 { wh / (seg / 1000.0) } else { 0.0 };
+    // Split ablation over the lead's trip period.
+    let d = &plant.drivetrain;
+    let maps = |front: bool, w: f64, t: f64| {
+        if front {
+            d.front.power_w(w, t)
+        } else {
+            d.rear.power_w(w, t)
+        }
+    };
+    let (mut e_rule, mut e_applied, mut e_planned, mut e_inst) = (0.0, 0.0, 0.0, 0.0);
+    for s in &steps[..=k_end.min(steps.len().saturating_sub(1))] {
+        let w = d.omega(s.ego_v_mps);
+        let total = s.t_front_nm + s.t_rear_nm;
+        let rule = d.rule_split(s.ego_v_mps, total * d.ratio_per_m);
+        let p_rule = d.traction_power_w(w, rule.t_front_nm, rule.t_rear_nm);
+        let p_app = d.traction_power_w(w, s.t_front_nm, s.t_rear_nm);
+        let p_plan = if (s.t_front_plan_nm + s.t_rear_plan_nm - total).abs() < 1e-6 {
+            d.traction_power_w(w, s.t_front_plan_nm, s.t_rear_plan_nm)
+        } else {
+            p_app
+        };
+        let p_inst = d
+            .best_split_for_total(w, total, &maps)
+            .map_or(p_rule, |b| b.2.min(p_rule));
+        e_rule += p_rule * dt;
+        e_applied += p_app * dt;
+        e_planned += p_plan * dt;
+        e_inst += p_inst * dt;
+    }
+    let pct = |e: f64| {
+        if e_rule.abs() > 0.0 {
+            100.0 * (e_rule - e) / e_rule.abs()
+        } else {
+            0.0
+        }
+    };
+    // Safety and comfort.
+    let mut min_gap = f64::INFINITY;
+    let mut min_th = f64::INFINITY;
+    let mut min_ttc = f64::INFINITY;
+    let mut collisions = 0;
+    let mut overlapping = false;
+    let (mut jerk_sq, mut jerk_max, mut n_jerk, mut a_max) = (0.0, 0.0f64, 0usize, 0.0f64);
+    for (i, s) in steps.iter().enumerate() {
+        min_gap = min_gap.min(s.gap_m);
+        if s.ego_v_mps > 1.0 {
+            min_th = min_th.min(s.gap_m / s.ego_v_mps);
+        }
+        let closing = s.ego_v_mps - s.lead_v_mps;
+        if closing > 1e-3 {
+            min_ttc = min_ttc.min(s.gap_m.max(0.0) / closing);
+        }
+        if s.gap_m <= 0.0 && !overlapping {
+            collisions += 1;
+        }
+        overlapping = s.gap_m <= 0.0;
+        a_max = a_max.max(s.ego_a_mps2.abs());
+        if i > 0 {
+            let j = (s.ego_a_mps2 - steps[i - 1].ego_a_mps2) / dt;
+            jerk_sq += j * j;
+            jerk_max = jerk_max.max(j.abs());
+            n_jerk += 1;
+        }
+    }
+    let red = res.crossings.iter().filter(|c| is_red(&c.state)).count();
+    let yellow = res.crossings.iter().filter(|c| c.state == "yellow").count();
+    let mut times: Vec<f64> = res.updates.iter().map(|u| u.solve_time_s).collect();
+    times.sort_by(f64::total_cmp);
+    let nu = res.updates.len().max(1) as f64;
+    let shifted = res
+        .updates
+        .iter()
+        .filter(|u| u.source == PlanSource::ShiftedPlan)
+        .count();
+    let law = res
+        .updates
+        .iter()
+        .filter(|u| u.source == PlanSource::CarFollowing)
+        .count();
+    Summary {
+        scenario: res.scenario.clone(),
+        duration_s: res.trip_s,
+        r_soc_pct,
+        ego_soc_end,
+        lead_soc_end,
+        ego_wh,
+        lead_wh,
+        ego_wh_per_km: per_km(ego_wh),
+        lead_wh_per_km: per_km(lead_wh),
+        segment_saving_pct: if lead_wh != 0.0 {
+            100.0 * (lead_wh - ego_wh) / lead_wh
+        } else {
+            0.0
+        },
+        segment_complete,
+        segment_m: seg,
+        r_m_pct: pct(e_applied),
+        r_m_planned_pct: pct(e_planned),
+        r_m_instantaneous_pct: pct(e_inst),
+        travel_time_s: t_out - t_in.unwrap_or(0.0),
+        min_gap_m: min_gap,
+        min_time_headway_s: min_th,
+        min_ttc_s: min_ttc,
+        collisions,
+        red_crossings: red,
+        yellow_crossings: yellow,
+        jerk_rms_mps3: if n_jerk > 0 {
+            (jerk_sq / n_jerk as f64).sqrt()
+        } else {
+            0.0
+        },
+        jerk_max_mps3: jerk_max,
+        accel_max_abs_mps2: a_max,
+        updates: res.updates.len(),
+        solve_time_mean_s: times.iter().sum::<f64>() / nu,
+        solve_time_median_s: percentile(&times, 0.5),
+        solve_time_p95_s: percentile(&times, 0.95),
+        solve_time_max_s: times.last().copied().unwrap_or(0.0),
+        iterations_mean: res.updates.iter().map(|u| u.iterations as f64).sum::<f64>() / nu,
+        iterations_max: res.updates.iter().map(|u| u.iterations).max().unwrap_or(0),
+        candidates_mean: res.updates.iter().map(|u| u.candidates as f64).sum::<f64>() / nu,
+        solver_failures: res
+            .updates
+            .iter()
+            .filter(|u| u.source != PlanSource::Mpc)
+            .count(),
+        fallbacks: shifted + law,
+        fallbacks_shifted: shifted,
+        fallbacks_car_following: law,
+        safety_interventions: res.safety_events,
+        safety_steps: res.safety_steps,
+        clamped_steps: res.clamped_steps,
+    }
+}

@@ -1,0 +1,354 @@
+//! The closed-loop simulation (SPEC §6–7): the MPC drives the plant behind
+//! the recorded lead vehicle of a scenario.
+//!
+//! Protocol: the ego starts `initial_gap_m` behind the lead's rear bumper
+//! at the lead's initial speed with `soc0`; the MPC updates every
+//! `update_interval_s`; between updates the plant applies the planned inputs
+//! step by step. The run lasts the lead's trip and then continues (lead
+//! extrapolated at its last speed) until the ego's front reaches the lead's
+//! final position, so that the same-segment energy compares the identical
+//! stretch of road.
+//!
+//! **Split layer.** The OCP plans total torque and a split with the
+//! polynomial surrogates. By default ([`SplitMode::Resplit`]) the plant
+//! applies the planned total torque re-split per step on its own maps
+//! (SPEC §11 allows this; the surrogates cannot rank splits to the ~10 W
+//! needed); [`SplitMode::Planned`] applies the OCP's split as planned. Both
+//! are reported. The controller's torque state fed back at each update is
+//! the planned split (the re-split is an allocation layer beneath it).
+//!
+//! **Safety layer.** Between updates the plant brakes at
+//! `emergency_decel_mps2` when the measured gap falls below `gap_hard_min_m`
+//! or when stopping behind the lead (at its current speed) would need more
+//! deceleration than the controller's bound `|a_min|` — a situation a
+//! feasible plan with a correct prediction never produces. The MPC is then
+//! reset and re-plans at the next step. Every intervention is counted.
+
+pub mod metrics;
+
+use crate::config::VehicleConfig;
+use crate::models::drivetrain::Surrogates;
+use crate::models::{Plant, PlantInput, PlantState};
+use crate::mpc::build::Measured;
+use crate::mpc::fallback::car_following_input;
+use crate::mpc::prediction::{lead_state, Prediction};
+use crate::mpc::{Mpc, MpcOptions, PlanSource, UpdateRecord};
+use crate::scenario::{Scenario, SignalState};
+use serde::Serialize;
+
+/// How the applied torque split is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SplitMode {
+    /// The planned total torque, re-split per step on the plant's maps.
+    #[default]
+    Resplit,
+    /// The OCP's split as planned.
+    Planned,
+}
+
+/// Options of a closed-loop run.
+#[derive(Clone)]
+pub struct SimOptions {
+    /// Split layer.
+    pub split: SplitMode,
+    /// Safety layer on.
+    pub safety: bool,
+    /// Deceleration of a safety intervention, m/s² (positive).
+    pub emergency_decel_mps2: f64,
+    /// Controller options.
+    pub mpc: MpcOptions,
+    /// Longest extension past the lead's trip to reach its end position, s.
+    pub max_extension_s: f64,
+    /// Prediction provider hook: `None` = ideal V2X. Given the update time
+    /// and index, returns the prediction the controller sees.
+    pub predictor:
+        Option<std::sync::Arc<dyn Fn(&Scenario, f64, usize) -> Prediction + Send + Sync>>,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        Self {
+            split: SplitMode::Resplit,
+            safety: true,
+            emergency_decel_mps2: 6.0,
+            mpc: MpcOptions::default(),
+            max_extension_s: 120.0,
+            predictor: None,
+        }
+    }
+}
+
+/// One plant step of the run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StepRecord {
+    /// Time at the start of the step, s.
+    pub t_s: f64,
+    /// Ego front-bumper position, m.
+    pub ego_d_m: f64,
+    /// Ego speed, m/s.
+    pub ego_v_mps: f64,
+    /// Ego acceleration over the step, m/s².
+    pub ego_a_mps2: f64,
+    /// Ego SOC at the start of the step.
+    pub ego_soc: f64,
+    /// Applied front torque, N·m.
+    pub t_front_nm: f64,
+    /// Applied rear torque, N·m.
+    pub t_rear_nm: f64,
+    /// Planned front torque, N·m.
+    pub t_front_plan_nm: f64,
+    /// Planned rear torque, N·m.
+    pub t_rear_plan_nm: f64,
+    /// Applied friction brake force, N.
+    pub brake_n: f64,
+    /// Front motor electric power, W.
+    pub p_front_w: f64,
+    /// Rear motor electric power, W.
+    pub p_rear_w: f64,
+    /// Battery power, W.
+    pub p_bat_w: f64,
+    /// Lead front-bumper position, m.
+    pub lead_d_m: f64,
+    /// Lead rear-bumper position, m.
+    pub lead_rear_m: f64,
+    /// Lead speed, m/s.
+    pub lead_v_mps: f64,
+    /// Lead acceleration, m/s².
+    pub lead_a_mps2: f64,
+    /// Bumper gap lead rear − ego front, m.
+    pub gap_m: f64,
+    /// The safety layer acted at this step.
+    pub safety: bool,
+    /// Source of the inputs.
+    pub source: PlanSource,
+}
+
+/// A crossing of a stop line.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Crossing {
+    /// Signal id.
+    pub signal: String,
+    /// Crossing time, s.
+    pub t_s: f64,
+    /// Signal state then.
+    pub state: String,
+}
+
+/// The result of a run.
+#[derive(Debug, Clone)]
+pub struct SimResult {
+    /// Scenario name.
+    pub scenario: String,
+    /// Lead trip duration, s.
+    pub trip_s: f64,
+    /// Plant steps.
+    pub steps: Vec<StepRecord>,
+    /// MPC updates.
+    pub updates: Vec<UpdateRecord>,
+    /// Stop-line crossings of the ego.
+    pub crossings: Vec<Crossing>,
+    /// Safety interventions (steps).
+    pub safety_steps: usize,
+    /// Safety interventions (episodes).
+    pub safety_events: usize,
+    /// Steps with inputs clamped by the plant.
+    pub clamped_steps: usize,
+}
+
+fn cruise_input(plant: &Plant, v: f64, grade: f64) -> PlantInput {
+    let f = plant.vehicle.required_force_n(v, 0.0, grade);
+    let s = plant.drivetrain.rule_split(v, f);
+    PlantInput {
+        t_front_nm: s.t_front_nm,
+        t_rear_nm: s.t_rear_nm,
+        brake_n: s.brake_n,
+    }
+}
+
+/// Run the closed loop on `sc`.
+pub fn run(
+    cfg: &VehicleConfig,
+    plant: &Plant,
+    sur: &Surrogates,
+    sc: &Scenario,
+    opts: &SimOptions,
+) -> SimResult {
+    let c = &cfg.controller;
+    let dt = c.dt_s;
+    let n = cfg.horizon_steps();
+    let update_every = ((c.update_interval_s / dt).round() as usize).max(1);
+    let trip = sc.duration_s();
+    let lead0 = lead_state(sc, 0.0);
+    let lead_end = lead_state(sc, trip).d;
+    let mut x = PlantState {
+        t_s: 0.0,
+        d_m: lead0.d - sc.lead_length_m - cfg.simulation.initial_gap_m,
+        v_mps: lead0.v,
+        soc: cfg.simulation.soc0,
+    };
+    let mut mpc = Mpc::new(cfg, plant, sur, opts.mpc.clone());
+    let init = cruise_input(plant, x.v_mps, sc.grade_at(x.d_m));
+    let (mut tf_fb, mut tr_fb) = (init.t_front_nm, init.t_rear_nm);
+    let mut plan = None;
+    let mut force_update = true;
+    let (mut steps, mut updates, mut crossings) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut safety_steps, mut safety_events, mut clamped_steps) = (0, 0, 0);
+    let mut in_safety = false;
+    let mut k = 0usize;
+    let t_limit = trip + opts.max_extension_s;
+    loop {
+        let t = k as f64 * dt;
+        if t > trip + 1e-9 && (x.d_m >= lead_end || t >= t_limit) {
+            break;
+        }
+        if force_update || k % update_every == 0 {
+            let pred = match &opts.predictor {
+                Some(p) => p(sc, t, updates.len()),
+                None => Prediction::ideal(sc, t, n, dt),
+            };
+            let meas = Measured {
+                d_m: x.d_m,
+                v_mps: x.v_mps,
+                soc: x.soc,
+                t_front_nm: tf_fb,
+                t_rear_nm: tr_fb,
+            };
+            let (p, rec) = mpc.update(sc, t, &meas, &pred);
+            plan = Some(p);
+            updates.push(rec);
+            force_update = false;
+        }
+        let lead = lead_state(sc, t);
+        let lead_rear = lead.d - sc.lead_length_m;
+        let planned = plan.as_ref().and_then(|p| {
+            (p.source != PlanSource::CarFollowing)
+                .then(|| p.input_at(t, dt))
+                .flatten()
+        });
+        let (source, u_plan) = match planned {
+            Some(u) => (plan.as_ref().map_or(PlanSource::Mpc, |p| p.source), u),
+            None => (
+                PlanSource::CarFollowing,
+                car_following_input(cfg, plant, sc, t, x.d_m, x.v_mps, lead_rear, lead.v),
+            ),
+        };
+        let mut u = u_plan;
+        if opts.split == SplitMode::Resplit && source != PlanSource::CarFollowing {
+            let w = plant.drivetrain.omega(x.v_mps);
+            let total = u.t_front_nm + u.t_rear_nm;
+            let maps = |front: bool, w: f64, t: f64| {
+                if front {
+                    plant.drivetrain.front.power_w(w, t)
+                } else {
+                    plant.drivetrain.rear.power_w(w, t)
+                }
+            };
+            if let Some((tf, tr, p)) = plant.drivetrain.best_split_for_total(w, total, &maps) {
+                if p <= plant
+                    .drivetrain
+                    .traction_power_w(w, u.t_front_nm, u.t_rear_nm)
+                {
+                    u.t_front_nm = tf;
+                    u.t_rear_nm = tr;
+                }
+            }
+        }
+        // Safety layer.
+        let gap = lead_rear - x.d_m;
+        let mut safety = false;
+        if opts.safety {
+            let closing = x.v_mps - lead.v;
+            let room = gap - c.gap_hard_min_m;
+            let need = if closing > 0.0 {
+                if room > 0.0 {
+                    closing * closing / (2.0 * room)
+                } else {
+                    f64::INFINITY
+                }
+            } else {
+                0.0
+            };
+            if gap < c.gap_hard_min_m && x.v_mps > 0.0 || need > -c.a_min_mps2 {
+                safety = true;
+                let decel = opts.emergency_decel_mps2.max(need.min(1e3));
+                let f = plant.vehicle.params.mass_kg * decel
+                    - plant.vehicle.road_load_n(x.v_mps, sc.grade_at(x.d_m));
+                u = PlantInput {
+                    t_front_nm: 0.0,
+                    t_rear_nm: 0.0,
+                    brake_n: f.max(0.0),
+                };
+            }
+        }
+        if safety {
+            safety_steps += 1;
+            if !in_safety {
+                safety_events += 1;
+            }
+            mpc.reset();
+            force_update = true;
+        }
+        in_safety = safety;
+        let r = plant.step(&x, &u, sc.grade_at(x.d_m), dt);
+        if r.clamped {
+            clamped_steps += 1;
+        }
+        // Stop-line crossings.
+        for s in &sc.signals {
+            let sl = s.stop_line_m;
+            if x.d_m < sl && r.next.d_m >= sl {
+                let tc = t + dt * (sl - x.d_m) / (r.next.d_m - x.d_m);
+                crossings.push(Crossing {
+                    signal: s.id.clone(),
+                    t_s: tc,
+                    state: s.state_at(tc).as_str().to_string(),
+                });
+            }
+        }
+        steps.push(StepRecord {
+            t_s: t,
+            ego_d_m: x.d_m,
+            ego_v_mps: x.v_mps,
+            ego_a_mps2: (r.next.v_mps - x.v_mps) / dt,
+            ego_soc: x.soc,
+            t_front_nm: r.applied.t_front_nm,
+            t_rear_nm: r.applied.t_rear_nm,
+            t_front_plan_nm: u_plan.t_front_nm,
+            t_rear_plan_nm: u_plan.t_rear_nm,
+            brake_n: r.applied.brake_n,
+            p_front_w: r.p_front_w,
+            p_rear_w: r.p_rear_w,
+            p_bat_w: r.p_bat_w,
+            lead_d_m: lead.d,
+            lead_rear_m: lead_rear,
+            lead_v_mps: lead.v,
+            lead_a_mps2: lead.a,
+            gap_m: gap,
+            safety,
+            source,
+        });
+        if safety {
+            (tf_fb, tr_fb) = (r.applied.t_front_nm, r.applied.t_rear_nm);
+        } else {
+            (tf_fb, tr_fb) = (u_plan.t_front_nm, u_plan.t_rear_nm);
+        }
+        x = r.next;
+        k += 1;
+    }
+    SimResult {
+        scenario: sc.name.clone(),
+        trip_s: trip,
+        steps,
+        updates,
+        crossings,
+        safety_steps,
+        safety_events,
+        clamped_steps,
+    }
+}
+
+/// Whether a crossing state counts as a red-light violation.
+pub fn is_red(state: &str) -> bool {
+    state == SignalState::Red.as_str()
+}
