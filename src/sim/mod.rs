@@ -47,6 +47,10 @@ pub enum SplitMode {
     Planned,
 }
 
+/// A prediction provider: given the scenario, the update time (s) and the
+/// update index, the lead prediction the controller sees.
+pub type Predictor = std::sync::Arc<dyn Fn(&Scenario, f64, usize) -> Prediction + Send + Sync>;
+
 /// Options of a closed-loop run.
 #[derive(Clone)]
 pub struct SimOptions {
@@ -62,8 +66,7 @@ pub struct SimOptions {
     pub max_extension_s: f64,
     /// Prediction provider hook: `None` = ideal V2X. Given the update time
     /// and index, returns the prediction the controller sees.
-    pub predictor:
-        Option<std::sync::Arc<dyn Fn(&Scenario, f64, usize) -> Prediction + Send + Sync>>,
+    pub predictor: Option<Predictor>,
 }
 
 impl Default for SimOptions {
