@@ -31,6 +31,7 @@
 //!   windows, OCP assembly, fallback.
 //! - [`sim`] — the closed loop (plant, split layer, safety layer) and its
 //!   metrics.
+//! - [`study`] — batches of runs (reproduction of the reference, sweeps).
 //! - [`report`] — figures.
 #![warn(missing_docs)]
 
@@ -46,5 +47,6 @@ pub mod report;
 pub mod scenario;
 pub mod sim;
 pub mod solver;
+pub mod study;
 
 pub use error::Error;

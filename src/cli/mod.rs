@@ -4,6 +4,7 @@ mod baseline;
 mod config;
 mod motors;
 pub mod ocp;
+mod reproduce;
 mod run;
 pub mod scenario;
 
@@ -38,6 +39,8 @@ pub enum Command {
     Ocp(ocp::OcpArgs),
     /// One closed-loop MPC run on a scenario: time series, summary, figures.
     Run(run::RunArgs),
+    /// The reference's benefit table and the distribution over the shipped set.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 /// Run a parsed command line.
@@ -50,6 +53,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Scenario(a) => scenario::run(a).map(|()| ExitCode::SUCCESS),
         Command::Ocp(a) => ocp::run(a).map(|()| ExitCode::SUCCESS),
         Command::Run(a) => run::run_cmd(&cfg, a),
+        Command::Reproduce(a) => reproduce::run(&cfg, a),
     }
 }
 

@@ -6,6 +6,7 @@
 //! any machine without system fonts.
 
 pub mod motor_maps;
+pub mod reproduce;
 pub mod run_plots;
 
 use std::sync::Once;
