@@ -3,6 +3,7 @@
 
 use anyhow::Context;
 use clap::{Args, Subcommand};
+use ecodrive::ocp::sequence::{run_sequence, summary};
 use ecodrive::ocp::{solve_instance, OcpInstance, SolveOptions};
 use std::path::PathBuf;
 
@@ -27,6 +28,25 @@ pub enum OcpCommand {
         /// Wall-time budget, s.
         #[arg(long, default_value_t = 10.0)]
         max_time: f64,
+    },
+    /// Benchmark: an MPC sequence of updates on a shifting stop-and-go lead
+    /// prediction (warm-started from the shifted previous solution), plus
+    /// cold solves of the same instances.
+    Bench {
+        /// Template instance (vehicle, motors, limits, weights).
+        template: PathBuf,
+        /// Horizon steps.
+        #[arg(long, default_value_t = 150)]
+        n: usize,
+        /// Number of MPC updates.
+        #[arg(long, default_value_t = 300)]
+        updates: usize,
+        /// Steps between updates.
+        #[arg(long, default_value_t = 10)]
+        shift: usize,
+        /// Also run the sequence cold (every update solved from scratch).
+        #[arg(long)]
+        cold: bool,
     },
 }
 
@@ -64,6 +84,37 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                 res.solve_time_s * 1e3,
                 res.max_violation
             );
+            Ok(())
+        }
+        OcpCommand::Bench {
+            template,
+            n,
+            updates,
+            shift,
+            cold,
+        } => {
+            let text = std::fs::read_to_string(&template)
+                .with_context(|| format!("reading {}", template.display()))?;
+            let inst = OcpInstance::from_json(&text)
+                .with_context(|| format!("in {}", template.display()))?;
+            let opts = SolveOptions::default();
+            let modes: &[bool] = if cold { &[true, false] } else { &[true] };
+            for &warm in modes {
+                let st = run_sequence(&inst, n, updates, shift, warm, &opts);
+                let (med, p95, max) = summary(&st.times);
+                let its: Vec<f64> = st.iterations.iter().map(|&i| i as f64).collect();
+                let (imed, _, imax) = summary(&its);
+                println!(
+                    "{} N={n} updates={updates}: median {:.3} ms  p95 {:.3} ms  max {:.3} ms  iterations median {imed} max {imax}  failures {}  same-sign violations {}  worst violation {:.1e}",
+                    if warm { "warm" } else { "cold" },
+                    med * 1e3,
+                    p95 * 1e3,
+                    max * 1e3,
+                    st.failures,
+                    st.same_sign_violations,
+                    st.worst_violation
+                );
+            }
             Ok(())
         }
     }

@@ -6,7 +6,11 @@
 
 pub mod instance;
 pub mod problem;
+pub mod sequence;
 pub mod solve;
 
 pub use instance::{OcpInstance, Trajectory};
-pub use solve::{shift, solve_instance, OcpResult, OcpSolution, PrimalDual, SolveOptions};
+pub use solve::{
+    shift, solve_instance, solve_instance_with, OcpResult, OcpSolution, OcpWorkspace, PrimalDual,
+    SolveOptions,
+};

@@ -3,7 +3,7 @@
 
 use super::instance::{OcpInstance, Trajectory};
 use super::problem::{EcoOcp, SignPattern, BRAKE_UNIT, TORQUE_UNIT};
-use crate::solver::{self, Options, SolveResult, Status, WarmStart};
+use crate::solver::{Options, SolveResult, Solver, Status, WarmStart};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
@@ -240,9 +240,17 @@ fn project(w: &mut [Vec<f64>], pattern: &[SignPattern]) {
     }
 }
 
+/// Reusable solver workspace (keeps the interior-point buffers between
+/// solves of the same horizon, e.g. across MPC updates).
+#[derive(Debug, Clone, Default)]
+pub struct OcpWorkspace {
+    solver: Option<Solver>,
+}
+
 struct Runner<'a> {
     inst: &'a OcpInstance,
     opts: &'a SolveOptions,
+    ws: &'a mut OcpWorkspace,
     t0: Instant,
     iterations: usize,
     phases: usize,
@@ -254,7 +262,12 @@ impl Runner<'_> {
         prob.pattern = pattern.to_vec();
         let mut o = self.opts.ipm.clone();
         o.max_time_s = (self.opts.max_time_s - self.t0.elapsed().as_secs_f64()).max(1e-3);
-        let r = solver::solve(&prob, &o, start);
+        let fits = self.ws.solver.as_ref().is_some_and(|s| s.fits(&prob));
+        if !fits {
+            self.ws.solver = Some(Solver::new(&prob));
+        }
+        let solver = self.ws.solver.as_mut().expect("workspace");
+        let r = solver.solve(&prob, &o, start);
         self.iterations += r.iterations;
         self.phases += 1;
         r
@@ -317,11 +330,22 @@ pub fn solve_instance(
     opts: &SolveOptions,
     warm: Option<&PrimalDual>,
 ) -> OcpResult {
+    solve_instance_with(&mut OcpWorkspace::default(), inst, opts, warm)
+}
+
+/// [`solve_instance`] with a reusable workspace.
+pub fn solve_instance_with(
+    ws: &mut OcpWorkspace,
+    inst: &OcpInstance,
+    opts: &SolveOptions,
+    warm: Option<&PrimalDual>,
+) -> OcpResult {
     let t0 = Instant::now();
     let n = inst.n();
     let mut runner = Runner {
         inst,
         opts,
+        ws,
         t0,
         iterations: 0,
         phases: 0,
@@ -409,59 +433,45 @@ pub fn solve_instance(
     }
 }
 
-/// Shift a primal–dual point by `steps` stages for the next MPC update
-/// (the tail repeats the last stage; slack entries are kept per stage).
+/// Shift a primal–dual point by `steps` stages for the next MPC update:
+/// stage k takes stage k+steps; beyond the end the last input and the last
+/// stage's state and slacks are repeated.
 pub fn shift(pd: &PrimalDual, steps: usize) -> PrimalDual {
-    fn sh(v: &[Vec<f64>], steps: usize) -> Vec<Vec<f64>> {
-        let n = v.len() - 1;
-        (0..=n)
-            .map(|k| {
-                let src = (k + steps).min(n);
-                let mut out = v[k].clone();
-                let len = out.len().min(v[src].len());
-                // stage n has a different layout: only copy the state part there
-                let copy = if (k == n) != (src == n) {
-                    len.min(5)
-                } else {
-                    len
-                };
-                out[..copy].copy_from_slice(&v[src][..copy]);
-                if k == n && src != n {
-                    // keep the slacks at their own stage position
-                }
-                out
-            })
-            .collect()
-    }
-    PrimalDual {
-        w: sh(&pd.w, steps),
-        lam: sh(&pd.lam, steps),
-        z_lo: sh_rows(&pd.z_lo, steps),
-        z_hi: sh_rows(&pd.z_hi, steps),
-    }
-}
-
-fn sh_rows(v: &[Vec<f64>], steps: usize) -> Vec<Vec<f64>> {
-    let n = v.len() - 1;
-    (0..=n)
-        .map(|k| {
-            let src = (k + steps).min(n.saturating_sub(1).max(1));
-            let mut out = v[k].clone();
-            if k == 0 || k == n {
-                // stage 0 has control rows only, stage n state rows only:
-                // take the matching part of an interior stage.
-                if k == 0 {
-                    let m = out.len().min(v[src].len());
-                    out[..m].copy_from_slice(&v[src][..m]);
-                } else {
-                    let src_rows = &v[src];
-                    let off = src_rows.len() - out.len();
-                    out.copy_from_slice(&src_rows[off..]);
-                }
-            } else {
-                out.copy_from_slice(&v[src]);
+    let n = pd.w.len() - 1;
+    let mut out = pd.clone();
+    for k in 0..=n {
+        let src = (k + steps).min(n);
+        // primal
+        if k == n || (src < n && k < n) {
+            let m = out.w[k].len().min(pd.w[src].len());
+            out.w[k][..m].copy_from_slice(&pd.w[src][..m]);
+        } else {
+            // k < n, src == n: state and slacks from stage n, inputs from n−1
+            out.w[k][..5].copy_from_slice(&pd.w[n][..5]);
+            out.w[k][5..8].copy_from_slice(&pd.w[n - 1][5..8]);
+            if k >= 1 {
+                out.w[k][8..10].copy_from_slice(&pd.w[n][5..7]);
             }
-            out
-        })
-        .collect()
+        }
+        out.lam[k].copy_from_slice(&pd.lam[src]);
+        // row multipliers: control rows (11) then state rows (7)
+        for (dst, srcv) in [(&mut out.z_lo, &pd.z_lo), (&mut out.z_hi, &pd.z_hi)] {
+            let ctrl_src = if src < n { src } else { n - 1 };
+            if k < n {
+                dst[k][..11].copy_from_slice(&srcv[ctrl_src][..11]);
+            }
+            if k >= 1 {
+                let st = &srcv[src];
+                let off_src = st.len() - 7;
+                let off_dst = dst[k].len() - 7;
+                let src_rows: Vec<f64> = if src >= 1 {
+                    st[off_src..].to_vec()
+                } else {
+                    vec![0.0; 7]
+                };
+                dst[k][off_dst..].copy_from_slice(&src_rows);
+            }
+        }
+    }
+    out
 }

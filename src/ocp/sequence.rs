@@ -1,0 +1,120 @@
+//! Synthetic MPC update sequences for benchmarks and tests: a lead vehicle
+//! driving a deterministic stop-and-go profile, shifted through time, and
+//! the ego following its own previous plan (perfect plant).
+
+use super::instance::OcpInstance;
+use super::solve::{shift, solve_instance_with, OcpResult, OcpWorkspace, SolveOptions};
+
+/// Deterministic stop-and-go lead speed profile (m/s) at `steps` points of
+/// `dt` seconds, starting at speed `v0`: cruise, brake to a stop (a red
+/// light), wait, accelerate, cruise faster, slow down, … (period 60 s).
+pub fn lead_profile(steps: usize, dt: f64, v0: f64) -> (Vec<f64>, Vec<f64>) {
+    let mut v = Vec::with_capacity(steps);
+    let mut d = Vec::with_capacity(steps);
+    let (mut vc, mut dc) = (v0, 0.0);
+    for k in 0..steps {
+        v.push(vc);
+        d.push(dc);
+        let t = (k as f64 * dt) % 60.0;
+        let target = if t < 22.0 {
+            13.0
+        } else if t < 34.0 {
+            0.0
+        } else if t < 50.0 {
+            17.0
+        } else {
+            9.0
+        };
+        let a = (0.6 * (target - vc)).clamp(-2.5, 1.6);
+        let vn = (vc + dt * a).max(0.0);
+        dc += dt * 0.5 * (vc + vn);
+        vc = vn;
+    }
+    (d, v)
+}
+
+/// Statistics of one sequence run.
+#[derive(Debug, Clone, Default)]
+pub struct SequenceStats {
+    /// Solve wall times, s.
+    pub times: Vec<f64>,
+    /// Iterations per solve (all phases).
+    pub iterations: Vec<usize>,
+    /// Solves that did not reach optimal/acceptable or violate > 1e-6.
+    pub failures: usize,
+    /// Largest max-violation seen.
+    pub worst_violation: f64,
+    /// Updates whose plan has T_f·T_r < −1e-6 somewhere.
+    pub same_sign_violations: usize,
+}
+
+/// Run `updates` MPC updates of horizon `n` on a shifting lead prediction
+/// (update interval `shift_steps` steps), warm-starting each solve from the
+/// previous solution shifted (`warm = true`) or solving cold. `template`
+/// provides vehicle, motors, limits and weights; its lead, grade and
+/// bounds are replaced.
+pub fn run_sequence(
+    template: &OcpInstance,
+    n: usize,
+    updates: usize,
+    shift_steps: usize,
+    warm: bool,
+    opts: &SolveOptions,
+) -> SequenceStats {
+    let dt = template.horizon.dt;
+    let total = updates * shift_steps + n + 2;
+    let (ld, lv) = lead_profile(total, dt, 13.0);
+    let mut inst = template.clone();
+    inst.horizon.n = n;
+    inst.grade = vec![0.0; n];
+    inst.position_upper = None;
+    inst.position_lower = None;
+    inst.limits.v_max = vec![template.limits.v_max[0]; n + 1];
+    inst.initial.d = -25.0;
+    inst.initial.v = 13.0;
+    let mut prev: Option<OcpResult> = None;
+    let mut ws = OcpWorkspace::default();
+    let mut stats = SequenceStats::default();
+    for up in 0..updates {
+        let s0 = up * shift_steps;
+        inst.lead.d = ld[s0..s0 + n + 1].to_vec();
+        inst.lead.v = lv[s0..s0 + n + 1].to_vec();
+        if let Some(p) = &prev {
+            let x = p.traj.x[shift_steps];
+            let u = p.traj.u[shift_steps - 1];
+            inst.initial.d = x[0];
+            inst.initial.v = x[1].max(0.0);
+            inst.initial.soc = x[2];
+            inst.initial.t_front = u[0];
+            inst.initial.t_rear = u[1];
+        }
+        let warm_pd = if warm {
+            prev.as_ref().map(|p| shift(&p.primal_dual, shift_steps))
+        } else {
+            None
+        };
+        let r = solve_instance_with(&mut ws, &inst, opts, warm_pd.as_ref());
+        stats.times.push(r.solve_time_s);
+        stats.iterations.push(r.iterations);
+        if !r.status.is_success() || r.max_violation > 1e-6 {
+            stats.failures += 1;
+        }
+        stats.worst_violation = stats.worst_violation.max(r.max_violation);
+        if r.traj.u.iter().any(|u| u[0] * u[1] < -1e-6) {
+            stats.same_sign_violations += 1;
+        }
+        prev = Some(r);
+    }
+    stats
+}
+
+/// Median, 95th percentile and maximum of a sample.
+pub fn summary(xs: &[f64]) -> (f64, f64, f64) {
+    if xs.is_empty() {
+        return (f64::NAN, f64::NAN, f64::NAN);
+    }
+    let mut v = xs.to_vec();
+    v.sort_by(|a, b| a.total_cmp(b));
+    let q = |p: f64| v[((v.len() - 1) as f64 * p).round() as usize];
+    (q(0.5), q(0.95), v[v.len() - 1])
+}
