@@ -5,8 +5,15 @@
 //!
 //! - `x_k = (d, v, soc, T_f,k−1, T_r,k−1)` for k = 0..n (the previous
 //!   torques make the torque-rate rows stage-local),
-//! - `u_0 = (T_f, T_r, F_b)`, `u_k = (T_f, T_r, F_b, s1_k, s2_k)` for
-//!   k = 1..n−1, `u_n = (s1_n, s2_n)`.
+//! - `u_k = (T_f, T_r, F_b)` for k = 0..n−1; the last stage has no input.
+//!
+//! The car-following slacks are eliminated exactly: for fixed `(d, v)` the
+//! optimal slacks are `s1 = max(0, lead.d − d_max − d)` and
+//! `s2 = max(0, d − (lead.d − d_min − h_min·v))`, so the stage cost carries
+//! `w5·max(0, r1)² + w6·max(0, r2)²` (C¹, piecewise quadratic). This removes
+//! the degenerate complementarity pairs `s ≥ 0` (zero gradient and zero
+//! multiplier at the optimum) that slow interior-point convergence, and two
+//! inputs and four rows per stage.
 
 use super::instance::{MotorPoly, OcpInstance, PolyKind, PowerDerivs};
 use crate::solver::{EvalError, OcpProblem, StageDerivs, StageDims, StageValues};
@@ -31,7 +38,7 @@ pub enum SignPattern {
 
 const NX: usize = 5;
 const N_CTRL_ROWS: usize = 11;
-const N_STATE_ROWS: usize = 7;
+const N_STATE_ROWS: usize = 3;
 const D: usize = 0;
 const V: usize = 1;
 const SOC: usize = 2;
@@ -172,12 +179,13 @@ impl<'a> EcoOcp<'a> {
         }
     }
 
-    fn s1_index(&self, k: usize) -> usize {
-        if k == self.inst.n() {
-            NX
-        } else {
-            NX + 3
-        }
+    /// Residuals of the soft car-following rows at stage k ≥ 1:
+    /// `r1 = lead.d − d_max − d` (far), `r2 = d − (lead.d − d_min − h_min·v)`
+    /// (near). The optimal slacks are `s = max(0, r)`.
+    pub fn soft_residuals(&self, k: usize, d: f64, v: f64) -> (f64, f64) {
+        let cf = &self.inst.car_following;
+        let ld = self.inst.lead.d[k];
+        (ld - cf.d_max - d, d - (ld - cf.d_min - cf.h_min * v))
     }
 
     fn kin(&self, k: usize, w: &[f64], second: bool) -> Kin {
@@ -292,16 +300,12 @@ impl<'a> EcoOcp<'a> {
         }
         if k >= 1 {
             let o = if k < n { N_CTRL_ROWS } else { 0 };
-            let i1 = self.s1_index(k);
-            let (s1, s2) = (w[i1], w[i1 + 1]);
+            let (r1, r2) = self.soft_residuals(k, w[D], w[V]);
+            let (s1, s2) = (r1.max(0.0), r2.max(0.0));
             let g = &mut out.g;
             g[o] = w[V];
             g[o + 1] = w[SOC];
-            g[o + 2] = w[D] + s1;
-            g[o + 3] = w[D] + inst.car_following.h_min * w[V] - s2;
-            g[o + 4] = w[D];
-            g[o + 5] = s1;
-            g[o + 6] = s2;
+            g[o + 2] = w[D];
             cost += wt.w5 * s1 * s1 + wt.w6 * s2 * s2;
         }
         if k == n {
@@ -330,13 +334,13 @@ impl OcpProblem for EcoOcp<'_> {
         } else if k < n {
             StageDims {
                 nx: NX,
-                nu: 5,
+                nu: 3,
                 ng: N_CTRL_ROWS + N_STATE_ROWS,
             }
         } else {
             StageDims {
                 nx: NX,
-                nu: 2,
+                nu: 0,
                 ng: N_STATE_ROWS,
             }
         }
@@ -392,16 +396,10 @@ impl OcpProblem for EcoOcp<'_> {
         }
         if k >= 1 {
             let o = if k < n { N_CTRL_ROWS } else { 0 };
-            let cf = &inst.car_following;
-            let ld = inst.lead.d[k];
             let rows: [(f64, f64); N_STATE_ROWS] = [
                 (0.0, l.v_max[k].min(l.omega_max / inst.vehicle.ratio)),
                 (0.0, 1.0),
-                (ld - cf.d_max, inf),
-                (-inf, ld - cf.d_min),
                 (inst.d_lower(k), inst.d_upper(k)),
-                (0.0, inf),
-                (0.0, inf),
             ];
             for (i, (a, b)) in rows.into_iter().enumerate() {
                 lo[o + i] = a;
@@ -433,16 +431,7 @@ impl OcpProblem for EcoOcp<'_> {
             ]);
         }
         if k >= 1 {
-            let i1 = self.s1_index(k);
-            rows.extend([
-                vec![V],
-                vec![SOC],
-                vec![D, i1],
-                vec![D, V, i1 + 1],
-                vec![D],
-                vec![i1],
-                vec![i1 + 1],
-            ]);
+            rows.extend([vec![V], vec![SOC], vec![D]]);
         }
         Some(rows)
     }
@@ -550,23 +539,26 @@ impl OcpProblem for EcoOcp<'_> {
         }
         if k >= 1 {
             let o = if k < n { N_CTRL_ROWS } else { 0 };
-            let i1 = self.s1_index(k);
-            let (s1, s2) = (w[i1], w[i1 + 1]);
-            out.grad[i1] += 2.0 * wt.w5 * s1;
-            out.grad[i1 + 1] += 2.0 * wt.w6 * s2;
-            out.hess[i1 * nw + i1] += 2.0 * wt.w5;
-            out.hess[(i1 + 1) * nw + i1 + 1] += 2.0 * wt.w6;
+            // w5·max(0, r1)² + w6·max(0, r2)² (exact elimination of the
+            // slacks: C¹, piecewise quadratic)
+            let (r1, r2) = self.soft_residuals(k, w[D], w[V]);
+            if r1 > 0.0 {
+                out.grad[D] -= 2.0 * wt.w5 * r1;
+                out.hess[D * nw + D] += 2.0 * wt.w5;
+            }
+            if r2 > 0.0 {
+                let hm = inst.car_following.h_min;
+                out.grad[D] += 2.0 * wt.w6 * r2;
+                out.grad[V] += 2.0 * wt.w6 * r2 * hm;
+                out.hess[D * nw + D] += 2.0 * wt.w6;
+                out.hess[D * nw + V] += 2.0 * wt.w6 * hm;
+                out.hess[V * nw + D] += 2.0 * wt.w6 * hm;
+                out.hess[V * nw + V] += 2.0 * wt.w6 * hm * hm;
+            }
             let gj = &mut out.gjac;
             gj[o * nw + V] = 1.0;
             gj[(o + 1) * nw + SOC] = 1.0;
             gj[(o + 2) * nw + D] = 1.0;
-            gj[(o + 2) * nw + i1] = 1.0;
-            gj[(o + 3) * nw + D] = 1.0;
-            gj[(o + 3) * nw + V] = inst.car_following.h_min;
-            gj[(o + 3) * nw + i1 + 1] = -1.0;
-            gj[(o + 4) * nw + D] = 1.0;
-            gj[(o + 5) * nw + i1] = 1.0;
-            gj[(o + 6) * nw + i1 + 1] = 1.0;
         }
         if k == n {
             let cf = &inst.car_following;

@@ -121,10 +121,7 @@ pub fn initial_guess(inst: &OcpInstance) -> Vec<Vec<f64>> {
     let (mut tfp, mut trp) = (inst.initial.t_front, inst.initial.t_rear);
     for k in 0..=n {
         let mut wk = vec![d / 1.0, v, soc, tfp / TORQUE_UNIT, trp / TORQUE_UNIT];
-        let s1 = (inst.lead.d[k] - cf.d_max - d).max(0.0);
-        let s2 = (d - (inst.lead.d[k] - cf.d_min - cf.h_min * v)).max(0.0);
         if k == n {
-            wk.extend_from_slice(&[s1, s2]);
             w.push(wk);
             break;
         }
@@ -174,11 +171,7 @@ pub fn initial_guess(inst: &OcpInstance) -> Vec<Vec<f64>> {
             p = inst.battery_power(v, tf, tr);
             shrink += 1;
         }
-        if k >= 1 {
-            wk.extend_from_slice(&[tf / TORQUE_UNIT, tr / TORQUE_UNIT, fb / BRAKE_UNIT, s1, s2]);
-        } else {
-            wk.extend_from_slice(&[tf / TORQUE_UNIT, tr / TORQUE_UNIT, fb / BRAKE_UNIT]);
-        }
+        wk.extend_from_slice(&[tf / TORQUE_UNIT, tr / TORQUE_UNIT, fb / BRAKE_UNIT]);
         w.push(wk);
         let a = inst.accel(k, v, tf, tr, fb);
         let cur = inst.battery_current(p);
@@ -197,6 +190,7 @@ pub fn initial_guess(inst: &OcpInstance) -> Vec<Vec<f64>> {
 /// Convert internal stage variables to a trajectory in format units.
 pub fn to_trajectory(inst: &OcpInstance, w: &[Vec<f64>]) -> Trajectory {
     let n = inst.n();
+    let prob = EcoOcp::new(inst);
     let mut t = Trajectory {
         x: Vec::with_capacity(n + 1),
         u: Vec::with_capacity(n),
@@ -208,8 +202,8 @@ pub fn to_trajectory(inst: &OcpInstance, w: &[Vec<f64>]) -> Trajectory {
             t.u.push([wk[5] * TORQUE_UNIT, wk[6] * TORQUE_UNIT, wk[7] * BRAKE_UNIT]);
         }
         if k >= 1 {
-            let i = if k < n { 8 } else { 5 };
-            t.s.push([wk[i], wk[i + 1]]);
+            let (r1, r2) = prob.soft_residuals(k, wk[0], wk[1]);
+            t.s.push([r1.max(0.0), r2.max(0.0)]);
         }
     }
     t
@@ -441,35 +435,24 @@ pub fn shift(pd: &PrimalDual, steps: usize) -> PrimalDual {
     let mut out = pd.clone();
     for k in 0..=n {
         let src = (k + steps).min(n);
-        // primal
-        if k == n || (src < n && k < n) {
-            let m = out.w[k].len().min(pd.w[src].len());
-            out.w[k][..m].copy_from_slice(&pd.w[src][..m]);
-        } else {
-            // k < n, src == n: state and slacks from stage n, inputs from n−1
-            out.w[k][..5].copy_from_slice(&pd.w[n][..5]);
-            out.w[k][5..8].copy_from_slice(&pd.w[n - 1][5..8]);
-            if k >= 1 {
-                out.w[k][8..10].copy_from_slice(&pd.w[n][5..7]);
-            }
+        // states from `src`, inputs from the last stage that has them
+        out.w[k][..5].copy_from_slice(&pd.w[src][..5]);
+        if k < n {
+            let usrc = src.min(n - 1);
+            out.w[k][5..8].copy_from_slice(&pd.w[usrc][5..8]);
         }
         out.lam[k].copy_from_slice(&pd.lam[src]);
-        // row multipliers: control rows (11) then state rows (7)
+        // row multipliers: control rows (11) then state rows (3)
         for (dst, srcv) in [(&mut out.z_lo, &pd.z_lo), (&mut out.z_hi, &pd.z_hi)] {
-            let ctrl_src = if src < n { src } else { n - 1 };
             if k < n {
-                dst[k][..11].copy_from_slice(&srcv[ctrl_src][..11]);
+                let csrc = src.min(n - 1);
+                dst[k][..11].copy_from_slice(&srcv[csrc][..11]);
             }
             if k >= 1 {
                 let st = &srcv[src];
-                let off_src = st.len() - 7;
-                let off_dst = dst[k].len() - 7;
-                let src_rows: Vec<f64> = if src >= 1 {
-                    st[off_src..].to_vec()
-                } else {
-                    vec![0.0; 7]
-                };
-                dst[k][off_dst..].copy_from_slice(&src_rows);
+                let (ls, ld) = (st.len(), dst[k].len());
+                let rows = [st[ls - 3], st[ls - 2], st[ls - 1]];
+                dst[k][ld - 3..].copy_from_slice(&rows);
             }
         }
     }
