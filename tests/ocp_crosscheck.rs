@@ -24,7 +24,8 @@ fn ocp_crosscheck_against_ipopt_references() {
     let mut failures = Vec::new();
     for (name, r) in refs.as_object().expect("object") {
         let path = dir.join(format!("{name}.json"));
-        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let text =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let inst = OcpInstance::from_json(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
         let res = solve_instance(&inst, &SolveOptions::default(), None);
         let feasible = r["feasible"].as_bool().unwrap_or(false);
@@ -52,5 +53,9 @@ fn ocp_crosscheck_against_ipopt_references() {
         checked += 1;
     }
     assert!(checked >= 20, "only {checked} references");
-    assert!(failures.is_empty(), "cross-check failures:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "cross-check failures:\n{}",
+        failures.join("\n")
+    );
 }

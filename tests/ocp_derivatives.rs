@@ -7,7 +7,9 @@ use ecodrive::solver::{OcpProblem, StageDerivs, StageValues};
 use std::path::Path;
 
 fn load(name: &str) -> OcpInstance {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/ocp_instances").join(name);
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("data/ocp_instances")
+        .join(name);
     OcpInstance::from_json(&std::fs::read_to_string(p).unwrap()).unwrap()
 }
 
@@ -15,7 +17,11 @@ fn bufs(p: &EcoOcp, k: usize) -> (StageDerivs, StageValues) {
     let d = p.dims(k);
     let n = d.nx + d.nu;
     let nx1 = if k < p.horizon() { p.dims(k + 1).nx } else { 0 };
-    let v = StageValues { cost: 0.0, f: vec![0.0; nx1], g: vec![0.0; d.ng] };
+    let v = StageValues {
+        cost: 0.0,
+        f: vec![0.0; nx1],
+        g: vec![0.0; d.ng],
+    };
     (
         StageDerivs {
             val: v.clone(),
@@ -31,7 +37,9 @@ fn bufs(p: &EcoOcp, k: usize) -> (StageDerivs, StageValues) {
 /// Lagrangian value l + λ·f + ν·g at w.
 fn lagr(p: &EcoOcp, k: usize, w: &[f64], lam: &[f64], nu: &[f64], v: &mut StageValues) -> f64 {
     p.eval_values(k, w, v).unwrap();
-    v.cost + lam.iter().zip(&v.f).map(|(a, b)| a * b).sum::<f64>() + nu.iter().zip(&v.g).map(|(a, b)| a * b).sum::<f64>()
+    v.cost
+        + lam.iter().zip(&v.f).map(|(a, b)| a * b).sum::<f64>()
+        + nu.iter().zip(&v.g).map(|(a, b)| a * b).sum::<f64>()
 }
 
 fn check_instance(name: &str) {
@@ -40,7 +48,9 @@ fn check_instance(name: &str) {
     let n_st = p.horizon();
     let mut seed = 12345u64;
     let mut rnd = || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     };
     for &k in &[0usize, 1, 7, n_st / 2, n_st - 1, n_st] {
@@ -77,16 +87,26 @@ fn check_instance(name: &str) {
                 p.eval_values(k, &wm, &mut vm).unwrap();
                 let fd = (vp.cost - vm.cost) / (2.0 * h);
                 let tol = 1e-5 * (1.0 + fd.abs()) + 1e-13 * vp.cost.abs().max(vm.cost.abs()) / h;
-                assert!((der.grad[j] - fd).abs() < tol, "{name} k={k} grad[{j}] {} vs fd {fd}", der.grad[j]);
+                assert!(
+                    (der.grad[j] - fd).abs() < tol,
+                    "{name} k={k} grad[{j}] {} vs fd {fd}",
+                    der.grad[j]
+                );
                 for i in 0..nx1 {
                     let fd = (vp.f[i] - vm.f[i]) / (2.0 * h);
                     let a = der.fjac[i * n + j];
-                    assert!((a - fd).abs() < 1e-6 * (1.0 + fd.abs()), "{name} k={k} fjac[{i},{j}] {a} vs fd {fd}");
+                    assert!(
+                        (a - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                        "{name} k={k} fjac[{i},{j}] {a} vs fd {fd}"
+                    );
                 }
                 for i in 0..d.ng {
                     let fd = (vp.g[i] - vm.g[i]) / (2.0 * h);
                     let a = der.gjac[i * n + j];
-                    assert!((a - fd).abs() < 1e-6 * (1.0 + fd.abs()), "{name} k={k} gjac[{i},{j}] {a} vs fd {fd}");
+                    assert!(
+                        (a - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                        "{name} k={k} gjac[{i},{j}] {a} vs fd {fd}"
+                    );
                 }
                 // Hessian column j from differences of the Lagrangian gradient
                 // (second differences of the Lagrangian value).
@@ -114,7 +134,10 @@ fn check_instance(name: &str) {
             for i in 0..n {
                 for j in 0..n {
                     let (a, b) = (der.hess[i * n + j], der.hess[j * n + i]);
-                    assert!((a - b).abs() <= 1e-12 * (1.0 + a.abs()), "{name} k={k} hess asymmetric [{i},{j}]");
+                    assert!(
+                        (a - b).abs() <= 1e-12 * (1.0 + a.abs()),
+                        "{name} k={k} hess asymmetric [{i},{j}]"
+                    );
                 }
             }
         }

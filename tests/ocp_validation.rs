@@ -6,7 +6,9 @@ use ecodrive::solver::Status;
 use std::path::Path;
 
 fn text(name: &str) -> String {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/ocp_instances").join(name);
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("data/ocp_instances")
+        .join(name);
     std::fs::read_to_string(p).unwrap()
 }
 
@@ -23,7 +25,10 @@ fn ocp_rejects_wrong_lengths() {
     let mut i = base();
     i.lead.d.pop();
     let e = err_of(&i);
-    assert!(e.contains("lead.d") && e.contains("151") && e.contains("150"), "{e}");
+    assert!(
+        e.contains("lead.d") && e.contains("151") && e.contains("150"),
+        "{e}"
+    );
     let mut i = base();
     i.grade.push(0.0);
     assert!(err_of(&i).contains("grade"));
@@ -47,7 +52,10 @@ fn ocp_rejects_nan_and_contradictions() {
     let mut i = base();
     i.motors.rear.envelope.t_max[2] = -5.0;
     let e = err_of(&i);
-    assert!(e.contains("motors.rear.envelope.t_max") && e.contains("index 2"), "{e}");
+    assert!(
+        e.contains("motors.rear.envelope.t_max") && e.contains("index 2"),
+        "{e}"
+    );
     let mut i = base();
     i.motors.front.envelope.t_min[0] = 3.0;
     assert!(err_of(&i).contains("t_min"));
@@ -86,7 +94,12 @@ fn ocp_infeasible_instance_returns_status_not_panic() {
     let mut i = base();
     i.initial.t_front = 400.0;
     let r = solve_instance(&i, &SolveOptions::default(), None);
-    assert!(!r.status.is_success() || r.max_violation <= 1e-6, "{:?} {}", r.status, r.max_violation);
+    assert!(
+        !r.status.is_success() || r.max_violation <= 1e-6,
+        "{:?} {}",
+        r.status,
+        r.max_violation
+    );
 }
 
 #[test]
@@ -107,7 +120,11 @@ fn ocp_solution_document_round_trip() {
         assert!((a - b).abs() <= 1e-12 * (1.0 + b.abs()));
     }
     // the evaluator agrees with the document
-    let ev = i.evaluate(&ecodrive::ocp::Trajectory { x: doc.x, u: doc.u, s: doc.s });
+    let ev = i.evaluate(&ecodrive::ocp::Trajectory {
+        x: doc.x,
+        u: doc.u,
+        s: doc.s,
+    });
     assert!((ev.objective - doc.objective).abs() < 1e-9 * doc.objective.abs());
     assert!(ev.max_violation <= 1e-6);
 }

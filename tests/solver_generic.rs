@@ -2,7 +2,9 @@
 //! cars: KKT conditions checked independently from the returned
 //! primal–dual point.
 
-use ecodrive::solver::{self, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, Status, WarmStart};
+use ecodrive::solver::{
+    self, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, Status, WarmStart,
+};
 
 /// Double integrator `p' = p + h·v, v' = v + h·a`, cost
 /// `Σ (a² + c·a⁴ − q·v²) + W·((p_N − 1)² + v_N²)`, rows `|a| ≤ amax`,
@@ -46,7 +48,11 @@ impl OcpProblem for DoubleInt {
         self.n
     }
     fn dims(&self, k: usize) -> StageDims {
-        StageDims { nx: 2, nu: self.nu(k), ng: if k == self.n { 2 } else { 3 } }
+        StageDims {
+            nx: 2,
+            nu: self.nu(k),
+            ng: if k == self.n { 2 } else { 3 },
+        }
     }
     fn initial_state(&self, x0: &mut [f64]) {
         x0[0] = 0.0;
@@ -78,7 +84,14 @@ impl OcpProblem for DoubleInt {
         }
         Ok(())
     }
-    fn eval_derivs(&self, k: usize, w: &[f64], lam: &[f64], nu: &[f64], out: &mut StageDerivs) -> Result<(), EvalError> {
+    fn eval_derivs(
+        &self,
+        k: usize,
+        w: &[f64],
+        lam: &[f64],
+        nu: &[f64],
+        out: &mut StageDerivs,
+    ) -> Result<(), EvalError> {
         self.eval_values(k, w, &mut out.val)?;
         let n = w.len();
         let (p, v) = (w[0], w[1]);
@@ -133,7 +146,11 @@ fn kkt(prob: &DoubleInt, r: &solver::SolveResult) -> (f64, f64, f64) {
         let n = d.nx + d.nu;
         let nx1 = if k < nn { 2 } else { 0 };
         let mut der = StageDerivs {
-            val: StageValues { cost: 0.0, f: vec![0.0; nx1], g: vec![0.0; d.ng] },
+            val: StageValues {
+                cost: 0.0,
+                f: vec![0.0; nx1],
+                g: vec![0.0; d.ng],
+            },
             grad: vec![0.0; n],
             fjac: vec![0.0; nx1 * n],
             gjac: vec![0.0; d.ng * n],
@@ -141,7 +158,8 @@ fn kkt(prob: &DoubleInt, r: &solver::SolveResult) -> (f64, f64, f64) {
         };
         let lam_next = if k < nn { r.lam[k + 1].clone() } else { vec![] };
         let nu: Vec<f64> = (0..d.ng).map(|i| r.z_hi[k][i] - r.z_lo[k][i]).collect();
-        prob.eval_derivs(k, &r.w[k], &lam_next, &nu, &mut der).unwrap();
+        prob.eval_derivs(k, &r.w[k], &lam_next, &nu, &mut der)
+            .unwrap();
         let mut lo = vec![0.0; d.ng];
         let mut hi = vec![0.0; d.ng];
         prob.bounds(k, &mut lo, &mut hi);
@@ -180,7 +198,14 @@ fn kkt(prob: &DoubleInt, r: &solver::SolveResult) -> (f64, f64, f64) {
 }
 
 fn problem(q: f64) -> DoubleInt {
-    DoubleInt { n: 40, h: 0.1, q, amax: 0.6, vmax: 0.35, r: 1.5 }
+    DoubleInt {
+        n: 40,
+        h: 0.1,
+        q,
+        amax: 0.6,
+        vmax: 0.35,
+        r: 1.5,
+    }
 }
 
 #[test]
@@ -189,7 +214,10 @@ fn solver_double_integrator_kkt() {
     let r = solver::solve(&prob, &Options::default(), &WarmStart::default());
     assert_eq!(r.status, Status::Optimal, "{r:?}");
     let (d, p, c) = kkt(&prob, &r);
-    assert!(d < 1e-6 && p < 1e-8 && c < 1e-7, "dual {d} primal {p} compl {c}");
+    assert!(
+        d < 1e-6 && p < 1e-8 && c < 1e-7,
+        "dual {d} primal {p} compl {c}"
+    );
     // the speed bound is active somewhere
     assert!(r.w.iter().any(|w| (w[1] - 0.35).abs() < 1e-6));
 }
@@ -202,7 +230,10 @@ fn solver_indefinite_hessian_needs_regularization() {
     let r = solver::solve(&prob, &Options::default(), &WarmStart::default());
     assert!(r.status.is_success(), "{:?}", r.status);
     let (d, p, c) = kkt(&prob, &r);
-    assert!(d < 1e-5 && p < 1e-8 && c < 1e-6, "dual {d} primal {p} compl {c}");
+    assert!(
+        d < 1e-5 && p < 1e-8 && c < 1e-6,
+        "dual {d} primal {p} compl {c}"
+    );
 }
 
 #[test]
@@ -221,17 +252,29 @@ fn solver_warm_start_converges_faster() {
         },
     );
     assert!(warm.status.is_success());
-    assert!(warm.iterations < cold.iterations / 2, "warm {} cold {}", warm.iterations, cold.iterations);
+    assert!(
+        warm.iterations < cold.iterations / 2,
+        "warm {} cold {}",
+        warm.iterations,
+        cold.iterations
+    );
     assert!((warm.objective - cold.objective).abs() < 1e-7 * cold.objective.abs().max(1.0));
 }
 
 #[test]
 fn solver_iteration_budget_is_honest() {
     let prob = problem(0.0);
-    let o = Options { max_iter: 2, ..Default::default() };
+    let o = Options {
+        max_iter: 2,
+        ..Default::default()
+    };
     let r = solver::solve(&prob, &o, &WarmStart::default());
     assert_eq!(r.iterations, 2);
-    assert!(matches!(r.status, Status::MaxIterations | Status::Infeasible), "{:?}", r.status);
+    assert!(
+        matches!(r.status, Status::MaxIterations | Status::Infeasible),
+        "{:?}",
+        r.status
+    );
 }
 
 #[test]
@@ -240,16 +283,38 @@ fn solver_infeasible_problem_reports_infeasible() {
     // v ≤ −1 while v_0 = 0 and |a| ≤ 0.01 (|Δv| ≤ 0.001 per step).
     struct Inf(DoubleInt);
     impl OcpProblem for Inf {
-        fn horizon(&self) -> usize { self.0.horizon() }
-        fn dims(&self, k: usize) -> StageDims { self.0.dims(k) }
-        fn initial_state(&self, x0: &mut [f64]) { self.0.initial_state(x0) }
+        fn horizon(&self) -> usize {
+            self.0.horizon()
+        }
+        fn dims(&self, k: usize) -> StageDims {
+            self.0.dims(k)
+        }
+        fn initial_state(&self, x0: &mut [f64]) {
+            self.0.initial_state(x0)
+        }
         fn bounds(&self, k: usize, lo: &mut [f64], hi: &mut [f64]) {
             self.0.bounds(k, lo, hi);
-            if k >= 1 { hi[0] = -1.0; }
-            if k < self.0.n { lo[2] = -0.01; hi[2] = 0.01; }
+            if k >= 1 {
+                hi[0] = -1.0;
+            }
+            if k < self.0.n {
+                lo[2] = -0.01;
+                hi[2] = 0.01;
+            }
         }
-        fn eval_values(&self, k: usize, w: &[f64], out: &mut StageValues) -> Result<(), EvalError> { self.0.eval_values(k, w, out) }
-        fn eval_derivs(&self, k: usize, w: &[f64], l: &[f64], nu: &[f64], out: &mut StageDerivs) -> Result<(), EvalError> { self.0.eval_derivs(k, w, l, nu, out) }
+        fn eval_values(&self, k: usize, w: &[f64], out: &mut StageValues) -> Result<(), EvalError> {
+            self.0.eval_values(k, w, out)
+        }
+        fn eval_derivs(
+            &self,
+            k: usize,
+            w: &[f64],
+            l: &[f64],
+            nu: &[f64],
+            out: &mut StageDerivs,
+        ) -> Result<(), EvalError> {
+            self.0.eval_derivs(k, w, l, nu, out)
+        }
     }
     let prob = Inf(problem(0.0));
     let r = solver::solve(&prob, &Options::default(), &WarmStart::default());

@@ -3,7 +3,7 @@
 //! the ego following its own previous plan (perfect plant).
 
 use super::instance::OcpInstance;
-use super::solve::{shift, solve_instance_with, OcpResult, OcpWorkspace, SolveOptions};
+use super::solve::{shift_for, solve_instance_with, OcpResult, OcpWorkspace, SolveOptions};
 
 /// Deterministic stop-and-go lead speed profile (m/s) at `steps` points of
 /// `dt` seconds, starting at speed `v0`: cruise, brake to a stop (a red
@@ -89,11 +89,22 @@ pub fn run_sequence(
             inst.initial.t_rear = u[1];
         }
         let warm_pd = if warm {
-            prev.as_ref().map(|p| shift(&p.primal_dual, shift_steps))
+            prev.as_ref()
+                .map(|p| shift_for(&inst, &p.primal_dual, shift_steps))
         } else {
             None
         };
         let r = solve_instance_with(&mut ws, &inst, opts, warm_pd.as_ref());
+        if std::env::var_os("ECODRIVE_SEQ_TRACE").is_some() {
+            eprintln!(
+                "update {up}: {} it {} phases {} {:.2} ms J {:.3}",
+                r.status.as_str(),
+                r.iterations,
+                r.phases,
+                r.solve_time_s * 1e3,
+                r.objective
+            );
+        }
         stats.times.push(r.solve_time_s);
         stats.iterations.push(r.iterations);
         if !r.status.is_success() || r.max_violation > 1e-6 {

@@ -41,6 +41,8 @@ pub struct SolveOptions {
     pub ipm: Options,
     /// Maximum refinement rounds of the same-sign pattern.
     pub refine_rounds: usize,
+    /// Single-stage flips tried per round when the joint flip fails.
+    pub max_single_flips: usize,
     /// Overall wall-time budget, s.
     pub max_time_s: f64,
 }
@@ -49,7 +51,8 @@ impl Default for SolveOptions {
     fn default() -> Self {
         Self {
             ipm: Options::default(),
-            refine_rounds: 3,
+            refine_rounds: 4,
+            max_single_flips: 3,
             max_time_s: 10.0,
         }
     }
@@ -209,10 +212,30 @@ pub fn to_trajectory(inst: &OcpInstance, w: &[Vec<f64>]) -> Trajectory {
     t
 }
 
-fn pattern_from(w: &[Vec<f64>], n: usize) -> Vec<SignPattern> {
+/// Sign pattern from a primal(–dual) point: the quadrant of the total
+/// torque; for stages whose torques both sit at zero, the side the sign-row
+/// multipliers push towards (if known).
+fn pattern_from(
+    w: &[Vec<f64>],
+    z: Option<(&[Vec<f64>], &[Vec<f64>])>,
+    n: usize,
+) -> Vec<SignPattern> {
     (0..n)
         .map(|k| {
-            if w[k][5] + w[k][6] >= 0.0 {
+            let (tf, tr) = (w[k][5], w[k][6]);
+            if tf.abs() + tr.abs() < 1e-5 {
+                if let Some((zl, zh)) = z {
+                    let push_neg = zl[k][9] + zl[k][10];
+                    let push_pos = zh[k][9] + zh[k][10];
+                    if push_neg > push_pos + 1e-9 {
+                        return SignPattern::Negative;
+                    }
+                    if push_pos > push_neg + 1e-9 {
+                        return SignPattern::Positive;
+                    }
+                }
+            }
+            if tf + tr >= 0.0 {
                 SignPattern::Positive
             } else {
                 SignPattern::Negative
@@ -278,26 +301,49 @@ fn warm_from(r: &SolveResult, mu: f64) -> WarmStart {
     }
 }
 
-/// Stages whose torques both sit at zero while the sign-row multipliers
-/// push across into the other quadrant (a first-order descent direction of
-/// the same-sign problem exists there).
-fn flip_candidates(r: &SolveResult, pattern: &[SignPattern]) -> Vec<usize> {
+/// Candidate stages for a quadrant flip, from first-order information at
+/// the solution of a fixed-pattern solve:
+///
+/// - both torques sit at zero and a sign-row multiplier pushes across (a
+///   descent direction into the other quadrant exists there);
+/// - the stage lies at a switch between quadrants (a neighbour has the
+///   other sign) and one of its torques sits at zero with its multiplier
+///   pushing across: moving the switch by one stage may pay off through the
+///   torque-rate coupling.
+///
+/// A candidate must promise a first-order gain `push·Δ` (Δ = the largest
+/// torque move one stage allows, `torque_rate_max·dt`) of at least
+/// `min_gain` (the objective tolerance); the push is returned as strength.
+fn flip_candidates(
+    r: &SolveResult,
+    pattern: &[SignPattern],
+    delta: f64,
+    min_gain: f64,
+) -> Vec<(usize, f64)> {
     let mut out = Vec::new();
+    let thr = (min_gain / delta.max(1e-12)).max(1e-9);
+    let zero = 1e-5;
+    let n = pattern.len();
     for (k, p) in pattern.iter().enumerate() {
         let (tf, tr) = (r.w[k][5], r.w[k][6]);
-        if tf.abs() > 1e-5 || tr.abs() > 1e-5 {
+        // rows 9 and 10 are the sign rows
+        let (pf, pr) = match p {
+            SignPattern::Positive => (r.z_lo[k][9], r.z_lo[k][10]),
+            SignPattern::Negative => (r.z_hi[k][9], r.z_hi[k][10]),
+            SignPattern::Free => continue,
+        };
+        let both_zero = tf.abs() <= zero && tr.abs() <= zero;
+        if both_zero && pf.max(pr) > thr {
+            out.push((k, pf.max(pr)));
             continue;
         }
-        // rows 9 and 10 are the sign rows
-        let push = match p {
-            SignPattern::Positive => r.z_lo[k][9].max(r.z_lo[k][10]),
-            SignPattern::Negative => r.z_hi[k][9].max(r.z_hi[k][10]),
-            SignPattern::Free => 0.0,
-        };
-        if push > 1e-6 {
-            out.push(k);
+        let boundary = (k > 0 && pattern[k - 1] != *p) || (k + 1 < n && pattern[k + 1] != *p);
+        let pinned_push = (tf.abs() <= zero && pf > thr) || (tr.abs() <= zero && pr > thr);
+        if boundary && pinned_push {
+            out.push((k, pf.max(pr)));
         }
     }
+    out.sort_by(|a, b| b.1.total_cmp(&a.1));
     out
 }
 
@@ -355,7 +401,7 @@ pub fn solve_instance_with(
                 mu: Some(1e-4),
             };
             if inst.options.same_sign_torques {
-                let pattern = pattern_from(&pd.w, n);
+                let pattern = pattern_from(&pd.w, Some((&pd.z_lo, &pd.z_hi)), n);
                 let mut start = start;
                 project(&mut start.w, &pattern);
                 (runner.run(&pattern, &start), pattern)
@@ -370,7 +416,7 @@ pub fn solve_instance_with(
             };
             let relaxed = runner.run(&free, &start);
             if inst.options.same_sign_torques {
-                let pattern = pattern_from(&relaxed.w, n);
+                let pattern = pattern_from(&relaxed.w, None, n);
                 let mut ws = warm_from(&relaxed, 1e-4);
                 project(&mut ws.w, &pattern);
                 let r = runner.run(&pattern, &ws);
@@ -385,24 +431,58 @@ pub fn solve_instance_with(
             if t0.elapsed().as_secs_f64() > opts.max_time_s {
                 break;
             }
-            let flips = flip_candidates(&res, &pattern);
+            let delta = inst.limits.torque_rate_max * inst.horizon.dt / TORQUE_UNIT;
+            let min_gain = 1e-5 * res.objective.abs().max(1.0);
+            let flips = flip_candidates(&res, &pattern, delta, min_gain);
+            if std::env::var_os("ECODRIVE_SEQ_TRACE").is_some() {
+                eprintln!(
+                    "flips {:?} it so far {} J {}",
+                    flips, runner.iterations, res.objective
+                );
+            }
             if flips.is_empty() {
                 break;
             }
-            let mut p2 = pattern.clone();
-            for &k in &flips {
-                p2[k] = match p2[k] {
-                    SignPattern::Positive => SignPattern::Negative,
-                    SignPattern::Negative => SignPattern::Positive,
-                    SignPattern::Free => SignPattern::Free,
-                };
+            // trial sets: all non-adjacent candidates (strongest first), then
+            // single candidates
+            let mut trials: Vec<Vec<usize>> = Vec::new();
+            let mut set: Vec<usize> = Vec::new();
+            for &(k, _) in &flips {
+                if !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
+                    set.push(k);
+                }
             }
-            let ws = warm_from(&res, 1e-4);
-            let r2 = runner.run(&p2, &ws);
-            if better(&r2, &res) {
-                res = r2;
-                pattern = p2;
-            } else {
+            trials.push(set);
+            for &(k, _) in flips.iter().take(opts.max_single_flips) {
+                if trials.iter().all(|t| t != &vec![k]) {
+                    trials.push(vec![k]);
+                }
+            }
+            let mut improved = false;
+            for t in trials {
+                if t0.elapsed().as_secs_f64() > opts.max_time_s {
+                    break;
+                }
+                let mut p2 = pattern.clone();
+                for &k in &t {
+                    p2[k] = match p2[k] {
+                        SignPattern::Positive => SignPattern::Negative,
+                        SignPattern::Negative => SignPattern::Positive,
+                        SignPattern::Free => SignPattern::Free,
+                    };
+                }
+                let ws = warm_from(&res, 1e-5);
+                let r2 = runner.run(&p2, &ws);
+                let significant =
+                    r2.objective < res.objective - 1e-8 * res.objective.abs().max(1.0);
+                if better(&r2, &res) && (significant || !res.status.is_success()) {
+                    res = r2;
+                    pattern = p2;
+                    improved = true;
+                    break;
+                }
+            }
+            if !improved {
                 break;
             }
         }
@@ -455,6 +535,30 @@ pub fn shift(pd: &PrimalDual, steps: usize) -> PrimalDual {
                 dst[k][ld - 3..].copy_from_slice(&rows);
             }
         }
+    }
+    out
+}
+
+/// [`shift`] followed by a re-simulation of the tail: the last `steps`
+/// stages' states are rolled out with the instance's dynamics from the
+/// repeated last input, so the warm start is dynamically consistent.
+pub fn shift_for(inst: &OcpInstance, pd: &PrimalDual, steps: usize) -> PrimalDual {
+    use crate::solver::{OcpProblem, StageValues};
+    let mut out = shift(pd, steps);
+    let n = inst.n();
+    let prob = EcoOcp::new(inst);
+    let mut v = StageValues {
+        cost: 0.0,
+        f: vec![0.0; 5],
+        g: vec![0.0; prob.dims(1).ng],
+    };
+    let start = n.saturating_sub(steps + 1);
+    for k in start..n {
+        if prob.eval_values(k, &out.w[k], &mut v).is_err() {
+            break;
+        }
+        let f = v.f.clone();
+        out.w[k + 1][..5].copy_from_slice(&f);
     }
     out
 }

@@ -48,11 +48,11 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--only")
     a = ap.parse_args()
-    out = a.out or os.path.join(a.dir, "ipopt_refs.json")
+    out = a.out or os.path.join(a.dir, "refs", "ipopt.json")
     refs = json.load(open(out)) if os.path.exists(out) else {}
     for path in sorted(glob.glob(os.path.join(a.dir, "*.json"))):
         name = os.path.basename(path)[:-5]
-        if name == "ipopt_refs" or (a.only and a.only != name):
+        if a.only and a.only != name:
             continue
         inst = json.load(open(path))
         ss = inst.get("options", {}).get("same_sign_torques", True)
