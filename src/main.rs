@@ -1,29 +1,16 @@
-//! The `ecodrive` command-line tool.
+//! The `ecodrive` command-line tool. See `ecodrive --help`.
 
 mod cli;
 
-use clap::{Parser, Subcommand};
+use clap::Parser;
 
-#[derive(Parser)]
-#[command(
-    name = "ecodrive",
-    version,
-    about = "Predictive eco-driving of dual-motor electric cars"
-)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
-
-#[derive(Subcommand)]
-enum Command {
-    /// Optimal control problem instances: solve, benchmark.
-    Ocp(cli::ocp::OcpArgs),
-}
-
-fn main() -> anyhow::Result<()> {
-    let cli = Cli::parse();
-    match cli.command {
-        Command::Ocp(a) => cli::ocp::run(a),
+fn main() -> std::process::ExitCode {
+    let args = cli::Cli::parse();
+    match cli::run(args) {
+        Ok(code) => code,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            std::process::ExitCode::from(2)
+        }
     }
 }

@@ -5,6 +5,9 @@
 //! (`data/fonts/`, Bitstream Vera licence), so figures render identically on
 //! any machine without system fonts.
 
+pub mod motor_maps;
+pub mod run_plots;
+
 use std::sync::Once;
 
 static FONT: &[u8] = include_bytes!("../../data/fonts/DejaVuSans.ttf");
