@@ -97,10 +97,21 @@ pub fn run_cmd(cfg: &VehicleConfig, args: RunArgs) -> anyhow::Result<ExitCode> {
         .drivetrain
         .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
     let sc = ecodrive::scenario::load(&args.scenario)?;
-    let opts = sim_options(args.planned_split, args.no_safety);
+    let mut opts = sim_options(args.planned_split, args.no_safety);
+    opts.export_updates = args.export_ocp.clone();
     let res = run(cfg, &plant, &sur, &sc, &opts);
     let s = summarize(cfg, &plant, &sc, &res);
     write_outputs(&args.out, &res, &s)?;
+    for (k, label, inst) in &res.exported {
+        let safe: String = label
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+            .collect();
+        let p = args.out.join(format!("ocp_update{k:04}_{safe}.json"));
+        std::fs::write(&p, serde_json::to_string(inst)?)
+            .with_context(|| format!("writing {}", p.display()))?;
+        println!("wrote {}", p.display());
+    }
     if !args.no_figures {
         ecodrive::report::run_plots::draw_all(&plant, &sc, &res, &args.out)?;
     }

@@ -67,6 +67,9 @@ pub struct SimOptions {
     /// Prediction provider hook: `None` = ideal V2X. Given the update time
     /// and index, returns the prediction the controller sees.
     pub predictor: Option<Predictor>,
+    /// Update indices whose OCP instances (all window candidates) are kept
+    /// in [`SimResult::exported`].
+    pub export_updates: Vec<usize>,
 }
 
 impl Default for SimOptions {
@@ -78,6 +81,7 @@ impl Default for SimOptions {
             mpc: MpcOptions::default(),
             max_extension_s: 120.0,
             predictor: None,
+            export_updates: Vec::new(),
         }
     }
 }
@@ -157,6 +161,8 @@ pub struct SimResult {
     pub safety_events: usize,
     /// Steps with inputs clamped by the plant.
     pub clamped_steps: usize,
+    /// Exported OCP instances: (update index, candidate label, instance).
+    pub exported: Vec<(usize, String, crate::ocp::OcpInstance)>,
 }
 
 fn cruise_input(plant: &Plant, v: f64, grade: f64) -> PlantInput {
@@ -198,6 +204,7 @@ pub fn run(
     let (mut steps, mut updates, mut crossings) = (Vec::new(), Vec::new(), Vec::new());
     let (mut safety_steps, mut safety_events, mut clamped_steps) = (0, 0, 0);
     let mut in_safety = false;
+    let mut exported = Vec::new();
     let mut k = 0usize;
     let t_limit = trip + opts.max_extension_s;
     loop {
@@ -217,6 +224,11 @@ pub fn run(
                 t_front_nm: tf_fb,
                 t_rear_nm: tr_fb,
             };
+            if opts.export_updates.contains(&updates.len()) {
+                for (label, inst) in mpc.instances(sc, t, &meas, &pred) {
+                    exported.push((updates.len(), label, inst));
+                }
+            }
             let (p, rec) = mpc.update(sc, t, &meas, &pred);
             plan = Some(p);
             updates.push(rec);
@@ -348,6 +360,7 @@ pub fn run(
         safety_steps,
         safety_events,
         clamped_steps,
+        exported,
     }
 }
 
