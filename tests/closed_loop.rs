@@ -1,0 +1,249 @@
+//! Issue #5: the closed-loop MPC on hand-made and shipped scenarios.
+
+use ecodrive::config::VehicleConfig;
+use ecodrive::models::drivetrain::Surrogates;
+use ecodrive::models::Plant;
+use ecodrive::mpc::build::Measured;
+use ecodrive::mpc::prediction::Prediction;
+use ecodrive::mpc::{Mpc, MpcOptions, PlanSource};
+use ecodrive::scenario::{Scenario, Signal, SignalInterval, SignalState};
+use ecodrive::sim::metrics::summarize;
+use ecodrive::sim::{run, SimOptions};
+use std::sync::Arc;
+
+fn setup(cfg: &VehicleConfig) -> (Plant, Surrogates) {
+    let plant = Plant::from_config(cfg).unwrap();
+    let sur = plant
+        .drivetrain
+        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    (plant, sur)
+}
+
+/// A lead that cruises, brakes to a stop, waits, and pulls away.
+fn queue_scenario() -> Scenario {
+    let mut t = Vec::new();
+    let mut v = Vec::new();
+    for k in 0..=90 {
+        let tk = k as f64;
+        t.push(tk);
+        v.push(match k {
+            0..=10 => 12.0,
+            11..=16 => 12.0 - 2.0 * (tk - 10.0),
+            17..=40 => 0.0,
+            41..=50 => 1.5 * (tk - 40.0),
+            _ => 15.0,
+        });
+    }
+    Scenario::from_speed_trace("queue", &t, &v).unwrap()
+}
+
+fn signal(id: &str, stop_line_m: f64, phases: &[(f64, f64, SignalState)]) -> Signal {
+    Signal {
+        id: id.into(),
+        stop_line_m,
+        intervals: phases
+            .iter()
+            .map(|&(start_s, end_s, state)| SignalInterval {
+                start_s,
+                end_s,
+                state,
+            })
+            .collect(),
+    }
+}
+
+#[test]
+fn queued_lead_pulling_away_is_never_overlapped() {
+    let cfg = VehicleConfig::builtin().unwrap();
+    let (plant, sur) = setup(&cfg);
+    let sc = queue_scenario();
+    let res = run(&cfg, &plant, &sur, &sc, &SimOptions::default());
+    let s = summarize(&cfg, &plant, &sc, &res);
+    assert_eq!(s.collisions, 0);
+    assert!(
+        s.min_gap_m >= cfg.controller.gap_hard_min_m - 1e-6,
+        "min gap {}",
+        s.min_gap_m
+    );
+    // The ego really queued behind the lead (came close, stopped).
+    assert!(s.min_gap_m < 5.0, "min gap {}", s.min_gap_m);
+    assert!(res
+        .steps
+        .iter()
+        .any(|st| st.ego_v_mps < 0.05 && st.t_s > 20.0 && st.t_s < 45.0));
+    assert_eq!(s.solver_failures, 0);
+    assert!(s.r_soc_pct.is_finite());
+}
+
+/// Window choice: a lone signal, no lead to follow (lead far ahead, the
+/// car-following and terminal weights off), only comfort and energy.
+fn window_case(d_to_line: f64, v0: f64, green_left: f64, red_len: f64) -> (String, Vec<String>) {
+    let mut cfg = VehicleConfig::builtin().unwrap();
+    cfg.controller.weights.w3 = 0.0;
+    cfg.controller.weights.w4 = 0.0;
+    cfg.controller.weights.w5 = 0.0;
+    let (plant, sur) = setup(&cfg);
+    let mut sc = Scenario::from_speed_trace("free", &[0.0, 200.0], &[20.0, 20.0]).unwrap();
+    let line = 500.0 + d_to_line;
+    let g2 = green_left + red_len;
+    sc.signals = vec![signal(
+        "S1",
+        line,
+        &[
+            (0.0, green_left, SignalState::Green),
+            (green_left, g2, SignalState::Red),
+            (g2, 400.0, SignalState::Green),
+        ],
+    )];
+    let n = cfg.horizon_steps();
+    let mut pred = Prediction::ideal(&sc, 0.0, n, 0.1);
+    for d in &mut pred.rear_m {
+        *d += 10_000.0; // the lead is far away
+    }
+    let x = Measured {
+        d_m: 500.0,
+        v_mps: v0,
+        soc: 0.8,
+        t_front_nm: 10.0,
+        t_rear_nm: 10.0,
+    };
+    let mut mpc = Mpc::new(&cfg, &plant, &sur, MpcOptions::default());
+    let labels = mpc
+        .instances(&sc, 0.0, &x, &pred)
+        .into_iter()
+        .map(|(l, _)| l)
+        .collect();
+    let (plan, rec) = mpc.update(&sc, 0.0, &x, &pred);
+    assert_eq!(plan.source, PlanSource::Mpc, "{rec:?}");
+    (rec.chosen, labels)
+}
+
+#[test]
+fn window_choice_makes_the_current_green_when_that_is_cheaper() {
+    // 60 m at 12 m/s with 8 s of green left, then 30 s of red.
+    let (chosen, labels) = window_case(60.0, 12.0, 8.0, 30.0);
+    assert!(labels.len() >= 2, "{labels:?}");
+    assert_eq!(chosen, "S1@0s", "{labels:?}");
+}
+
+#[test]
+fn window_choice_waits_for_the_next_green_when_that_is_cheaper() {
+    // 110 m at 12 m/s with 7 s of green left (needs hard acceleration), then
+    // only 3 s of red: arriving at the next green is cheap.
+    let (chosen, labels) = window_case(110.0, 12.0, 7.0, 3.0);
+    assert!(
+        labels.iter().any(|l| l == "S1@0s"),
+        "current window not a candidate: {labels:?}"
+    );
+    assert_eq!(chosen, "S1@10s", "{labels:?}");
+}
+
+#[test]
+fn fallback_chain_shifted_plan_then_car_following() {
+    let cfg = VehicleConfig::builtin().unwrap();
+    let (plant, sur) = setup(&cfg);
+    let sc = queue_scenario();
+    let mut opts = SimOptions::default();
+    // One failure: the shifted plan covers it. Then a long run of failures:
+    // the plan runs out and the car-following law drives.
+    opts.mpc.inject_failures = std::iter::once(5).chain(20..45).collect();
+    let res = run(&cfg, &plant, &sur, &sc, &opts);
+    let s = summarize(&cfg, &plant, &sc, &res);
+    assert_eq!(res.updates[5].source, PlanSource::ShiftedPlan);
+    assert_eq!(res.updates[20].source, PlanSource::ShiftedPlan);
+    // The plan of update 19 covers 15 s: shifted until it runs out, then the law.
+    assert_eq!(res.updates[33].source, PlanSource::ShiftedPlan);
+    assert_eq!(
+        res.updates[40].source,
+        PlanSource::CarFollowing,
+        "{:?}",
+        res.updates[40]
+    );
+    assert!(
+        s.fallbacks_shifted >= 2 && s.fallbacks_car_following >= 10,
+        "{s:?}"
+    );
+    assert_eq!(s.fallbacks, s.fallbacks_shifted + s.fallbacks_car_following);
+    assert_eq!(s.collisions, 0);
+    assert!(res
+        .steps
+        .iter()
+        .any(|st| st.source == PlanSource::CarFollowing));
+    // The run went on to the end.
+    assert!(res.steps.last().unwrap().t_s >= sc.duration_s() - 0.2);
+}
+
+#[test]
+fn safety_layer_brakes_when_the_prediction_lies() {
+    let cfg = VehicleConfig::builtin().unwrap();
+    let (plant, sur) = setup(&cfg);
+    let sc = queue_scenario();
+    // The controller is told the lead keeps its current speed forever; the
+    // real lead stops at t ≈ 16 s.
+    let mut opts = SimOptions::default();
+    opts.predictor = Some(Arc::new(|sc: &Scenario, t: f64, _k: usize| {
+        let mut p = Prediction::ideal(sc, t, 150, 0.1);
+        let (d0, v0) = (p.rear_m[0], p.v_mps[0]);
+        for k in 0..p.rear_m.len() {
+            p.rear_m[k] = d0 + v0 * 0.1 * k as f64;
+            p.v_mps[k] = v0;
+        }
+        p
+    }));
+    let res = run(&cfg, &plant, &sur, &sc, &opts);
+    let s = summarize(&cfg, &plant, &sc, &res);
+    assert!(s.safety_interventions >= 1, "{s:?}");
+    assert_eq!(s.collisions, 0, "min gap {}", s.min_gap_m);
+    // Without the safety layer the same lie ends in a collision.
+    opts.safety = false;
+    let res = run(&cfg, &plant, &sur, &sc, &opts);
+    let s = summarize(&cfg, &plant, &sc, &res);
+    assert!(
+        s.collisions >= 1 || s.min_gap_m < cfg.controller.gap_hard_min_m,
+        "{s:?}"
+    );
+}
+
+#[test]
+fn metrics_on_a_hand_checkable_case() {
+    // A lead cruising at 15 m/s on the flat; the ego starts 40 m behind at
+    // the same speed and just follows: the same-segment energies are close,
+    // the gap stays near 40 m, nothing is crossed.
+    let cfg = VehicleConfig::builtin().unwrap();
+    let (plant, sur) = setup(&cfg);
+    let sc = Scenario::from_speed_trace("cruise", &[0.0, 60.0], &[15.0, 15.0]).unwrap();
+    let res = run(&cfg, &plant, &sur, &sc, &SimOptions::default());
+    let s = summarize(&cfg, &plant, &sc, &res);
+    assert_eq!((s.collisions, s.red_crossings), (0, 0));
+    assert!((s.segment_m - 900.0).abs() < 1.0, "{}", s.segment_m);
+    assert!(s.segment_complete);
+    // Lead energy by hand: 60 s at the cruise torque, split 1:1, on the maps.
+    let f = plant.vehicle.road_load_n(15.0, 0.0);
+    let t_half = 0.5 * f / plant.vehicle.params.ratio_per_m;
+    let w = plant.drivetrain.omega(15.0);
+    let p = plant.drivetrain.front.power_w(w, t_half) + plant.drivetrain.rear.power_w(w, t_half);
+    let lead_wh = p * 60.0 / 3600.0;
+    assert!(
+        (s.lead_wh - lead_wh).abs() < 1e-6 * lead_wh,
+        "{} vs {lead_wh}",
+        s.lead_wh
+    );
+    assert!(lead_wh > f * 900.0 / 3600.0, "losses are positive");
+    // R_SOC by its definition from the reported SOCs.
+    let r = 100.0 * (s.ego_soc_end - s.lead_soc_end) / (0.8 - s.lead_soc_end);
+    assert!((r - s.r_soc_pct).abs() < 1e-9);
+    // The time series integrates to the reported segment energy.
+    let e: f64 = res
+        .steps
+        .iter()
+        .filter(|st| st.ego_d_m >= 0.0 && st.ego_d_m < 900.0)
+        .map(|st| st.p_bat_w * 0.1 / 3600.0)
+        .sum();
+    assert!((e - s.ego_wh).abs() < 1e-9);
+    assert!(
+        s.min_gap_m > 20.0 && s.min_gap_m <= 40.0 + 1e-6,
+        "{}",
+        s.min_gap_m
+    );
+    assert!(s.r_m_instantaneous_pct >= s.r_m_planned_pct - 1e-9);
+}
