@@ -1,8 +1,8 @@
 //! Scenario format: round trip, validation errors, speed traces, audit.
 
 use ecodrive::scenario::{
-    self, audit, AuditLimits, LeadSample, Metadata, RouteProfile, Scenario, ScenarioError,
-    Signal, SignalInterval, SignalState,
+    self, audit, AuditLimits, LeadSample, Metadata, RouteProfile, Scenario, ScenarioError, Signal,
+    SignalInterval, SignalState,
 };
 
 /// A small hand-made scenario: accelerate, cruise, stop at a red, go.
@@ -52,10 +52,26 @@ fn sample() -> Scenario {
             id: "J1:3".into(),
             stop_line_m: stop,
             intervals: vec![
-                SignalInterval { start_s: 0.0, end_s: 20.0, state: SignalState::Green },
-                SignalInterval { start_s: 20.0, end_s: 24.0, state: SignalState::Yellow },
-                SignalInterval { start_s: 24.0, end_s: 40.0, state: SignalState::Red },
-                SignalInterval { start_s: 40.0, end_s: 90.0, state: SignalState::Green },
+                SignalInterval {
+                    start_s: 0.0,
+                    end_s: 20.0,
+                    state: SignalState::Green,
+                },
+                SignalInterval {
+                    start_s: 20.0,
+                    end_s: 24.0,
+                    state: SignalState::Yellow,
+                },
+                SignalInterval {
+                    start_s: 24.0,
+                    end_s: 40.0,
+                    state: SignalState::Red,
+                },
+                SignalInterval {
+                    start_s: 40.0,
+                    end_s: 90.0,
+                    state: SignalState::Green,
+                },
             ],
         }],
         speed_limit: RouteProfile::from_pairs([(0.0, 20.0), (200.0, 15.0)]),
@@ -123,7 +139,11 @@ fn with_sample(idx: usize, row: &str) -> String {
         }
         if in_samples && line.trim_start().starts_with('[') {
             if i == idx {
-                let comma = if line.trim_end().ends_with(',') { "," } else { "" };
+                let comma = if line.trim_end().ends_with(',') {
+                    ","
+                } else {
+                    ""
+                };
                 out.push(format!("      {row}{comma}"));
             } else {
                 out.push(line.to_string());
@@ -148,13 +168,19 @@ fn non_increasing_time_names_row_and_field() {
 #[test]
 fn uneven_time_step_is_rejected() {
     let msg = err_of(&with_sample(10, "[1.05, 5.2, 5.0, 1.0]"));
-    assert!(msg.contains("lead.samples[10]") && msg.contains("evenly spaced"), "{msg}");
+    assert!(
+        msg.contains("lead.samples[10]") && msg.contains("evenly spaced"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn decreasing_position_is_rejected() {
     let msg = err_of(&with_sample(20, "[2, 0.5, 5.0, 1.0]"));
-    assert!(msg.contains("lead.samples[20]") && msg.contains("`d_m`"), "{msg}");
+    assert!(
+        msg.contains("lead.samples[20]") && msg.contains("`d_m`"),
+        "{msg}"
+    );
     assert!(msg.contains("non-decreasing"), "{msg}");
 }
 
@@ -166,7 +192,10 @@ fn non_finite_numbers_are_rejected() {
     let mut sc = sample();
     sc.lead[7].v = f64::NAN;
     let msg = sc.validate("mem").unwrap_err().to_string();
-    assert!(msg.contains("lead.samples[7]") && msg.contains("`v_mps`") && msg.contains("finite"), "{msg}");
+    assert!(
+        msg.contains("lead.samples[7]") && msg.contains("`v_mps`") && msg.contains("finite"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -174,7 +203,10 @@ fn overlapping_or_gapped_intervals_are_rejected() {
     let mut sc = sample();
     sc.signals[0].intervals[2].start_s = 23.0;
     let msg = sc.validate("f.json").unwrap_err().to_string();
-    assert!(msg.contains("signals[0].intervals[2]") && msg.contains("`start_s`"), "{msg}");
+    assert!(
+        msg.contains("signals[0].intervals[2]") && msg.contains("`start_s`"),
+        "{msg}"
+    );
     assert!(msg.contains("non-overlapping"), "{msg}");
 
     let mut sc = sample();
@@ -185,7 +217,10 @@ fn overlapping_or_gapped_intervals_are_rejected() {
     let mut sc = sample();
     sc.signals[0].intervals[1].end_s = 19.0;
     let msg = sc.validate("f.json").unwrap_err().to_string();
-    assert!(msg.contains("signals[0].intervals[1]") && msg.contains("`end_s`"), "{msg}");
+    assert!(
+        msg.contains("signals[0].intervals[1]") && msg.contains("`end_s`"),
+        "{msg}"
+    );
 
     let mut sc = sample();
     sc.signals[0].intervals.pop();
@@ -195,9 +230,14 @@ fn overlapping_or_gapped_intervals_are_rejected() {
 
 #[test]
 fn wrong_format_version_and_truncated_json() {
-    let text = sample().to_json_string().replace("ecodrive-scenario/1", "ecodrive-scenario/9");
+    let text = sample()
+        .to_json_string()
+        .replace("ecodrive-scenario/1", "ecodrive-scenario/9");
     let msg = err_of(&text);
-    assert!(msg.contains("`format`") && msg.contains("ecodrive-scenario/1"), "{msg}");
+    assert!(
+        msg.contains("`format`") && msg.contains("ecodrive-scenario/1"),
+        "{msg}"
+    );
     let text = sample().to_json_string();
     let msg = err_of(&text[..text.len() / 2]);
     assert!(msg.contains("bad.json") && msg.contains("line"), "{msg}");
@@ -235,13 +275,25 @@ fn audit_catches_red_crossing_chatter_and_hard_braking() {
     let rep = audit(&sc, &AuditLimits::default());
     let tc = rep.crossings[0].time_s.unwrap();
     sc.signals[0].intervals = vec![
-        SignalInterval { start_s: 0.0, end_s: tc - 1.0, state: SignalState::Green },
-        SignalInterval { start_s: tc - 1.0, end_s: 90.0, state: SignalState::Red },
+        SignalInterval {
+            start_s: 0.0,
+            end_s: tc - 1.0,
+            state: SignalState::Green,
+        },
+        SignalInterval {
+            start_s: tc - 1.0,
+            end_s: 90.0,
+            state: SignalState::Red,
+        },
     ];
     let rep = audit(&sc, &AuditLimits::default());
     assert!(!rep.passed);
     assert_eq!(rep.red_crossings, 1);
-    assert!(rep.failures.iter().any(|f| f.starts_with("signals")), "{:?}", rep.failures);
+    assert!(
+        rep.failures.iter().any(|f| f.starts_with("signals")),
+        "{:?}",
+        rep.failures
+    );
 
     // chatter: alternate the acceleration every step for 2 s (Krauss-like)
     let mut sc = sample();
@@ -261,13 +313,21 @@ fn audit_catches_red_crossing_chatter_and_hard_braking() {
     }
     let rep = audit(&sc, &AuditLimits::default());
     assert!(rep.chatter_events >= 10, "{}", rep.chatter_events);
-    assert!(rep.failures.iter().any(|f| f.starts_with("chatter")), "{:?}", rep.failures);
+    assert!(
+        rep.failures.iter().any(|f| f.starts_with("chatter")),
+        "{:?}",
+        rep.failures
+    );
 
     // hard braking
     let mut sc = sample();
     sc.lead[250].a = -6.0;
     let rep = audit(&sc, &AuditLimits::default());
-    assert!(rep.failures.iter().any(|f| f.starts_with("acceleration")), "{:?}", rep.failures);
+    assert!(
+        rep.failures.iter().any(|f| f.starts_with("acceleration")),
+        "{:?}",
+        rep.failures
+    );
 }
 
 #[test]
@@ -279,7 +339,11 @@ fn speed_trace_resamples_to_tenth_second() {
     assert!((sc.dt_s() - 0.1).abs() < 1e-12);
     assert!((sc.duration_s() - 20.0).abs() < 1e-9);
     // distance = 0.5*10*10 + 10*10 = 150 m
-    assert!((sc.distance_m() - 150.0).abs() < 1e-6, "{}", sc.distance_m());
+    assert!(
+        (sc.distance_m() - 150.0).abs() < 1e-6,
+        "{}",
+        sc.distance_m()
+    );
     assert!((sc.lead[55].v - 5.5).abs() < 1e-9);
     assert!(sc.signals.is_empty());
     let rep = audit(&sc, &AuditLimits::default());

@@ -30,7 +30,7 @@ fn import(vehicle: &str) -> Result<Scenario, ScenarioError> {
 
 fn fcd_text() -> String {
     let mut s = String::new();
-    flate2::read::GzDecoder::new(std::fs::File::open(fx("mini.fcd.xml.gz")).unwrap())
+    flate2::read::MultiGzDecoder::new(std::fs::File::open(fx("mini.fcd.xml.gz")).unwrap())
         .read_to_string(&mut s)
         .unwrap();
     s
@@ -63,7 +63,11 @@ fn imports_a_corridor_vehicle() {
     assert!(s2 > 880.0 && s2 < 900.0, "{s2}");
     assert!(sc.signals[0].id.starts_with("J1:"));
     assert!(sc.signals[1].id.starts_with("J2:"));
-    assert!(sc.distance_m() > 1250.0 && sc.distance_m() < 1310.0, "{}", sc.distance_m());
+    assert!(
+        sc.distance_m() > 1250.0 && sc.distance_m() < 1310.0,
+        "{}",
+        sc.distance_m()
+    );
     // signal timelines cover the trip and alternate states
     for s in &sc.signals {
         let (a, b) = s.coverage().unwrap();
@@ -74,7 +78,11 @@ fn imports_a_corridor_vehicle() {
         }
     }
     // grade comes from the node elevations (J1 at 3 m, W at 0 m)
-    assert!(sc.grade_at(200.0) > 0.003 && sc.grade_at(200.0) < 0.01, "{}", sc.grade_at(200.0));
+    assert!(
+        sc.grade_at(200.0) > 0.003 && sc.grade_at(200.0) < 0.01,
+        "{}",
+        sc.grade_at(200.0)
+    );
     assert!((sc.speed_limit_at(100.0) - 20.0).abs() < 1e-9);
     let rep = audit(&sc, &AuditLimits::default());
     assert!(rep.passed, "{:?}", rep.failures);
@@ -98,7 +106,15 @@ fn every_fixture_vehicle_imports_and_round_trips() {
         assert_eq!(back.lead.len(), sc.lead.len());
         let rep = audit(&back, &AuditLimits::default());
         assert_eq!(rep.red_crossings, 0, "{v}: {:?}", rep.failures);
-        assert!(rep.checks.iter().find(|c| c.name == "kinematics").unwrap().passed, "{v}: {:?}", rep.failures);
+        assert!(
+            rep.checks
+                .iter()
+                .find(|c| c.name == "kinematics")
+                .unwrap()
+                .passed,
+            "{v}: {:?}",
+            rep.failures
+        );
     }
 }
 
@@ -107,7 +123,14 @@ fn plain_fcd_equals_gzip_fcd() {
     let dir = tempfile::tempdir().unwrap();
     let plain = write(dir.path(), "fcd.xml", &fcd_text());
     let a = import("lead00").unwrap();
-    let b = sumo::import(&fx("mini.net.xml"), &plain, &fx("mini.tls.xml"), "lead00", &opts()).unwrap();
+    let b = sumo::import(
+        &fx("mini.net.xml"),
+        &plain,
+        &fx("mini.tls.xml"),
+        "lead00",
+        &opts(),
+    )
+    .unwrap();
     assert_eq!(a.lead, b.lead);
     assert_eq!(a.signals, b.signals);
 }
@@ -117,7 +140,10 @@ fn unknown_vehicle_is_named_with_hint() {
     let err = import("nobody").unwrap_err();
     let msg = err.to_string();
     assert!(matches!(err, ScenarioError::UnknownVehicle { .. }), "{msg}");
-    assert!(msg.contains("nobody") && msg.contains("mini.fcd.xml.gz"), "{msg}");
+    assert!(
+        msg.contains("nobody") && msg.contains("mini.fcd.xml.gz"),
+        "{msg}"
+    );
     assert!(msg.contains("lead0"), "hint lists ids that exist: {msg}");
 }
 
@@ -127,9 +153,19 @@ fn truncated_fcd_is_reported() {
     let text = fcd_text();
     // cut in the middle of the vehicle records, at a line boundary and mid-tag
     let cut = text[..text.len() / 2].rfind('\n').unwrap();
-    for (name, t) in [("cut_line.xml", &text[..cut]), ("cut_tag.xml", &text[..cut + 20])] {
+    for (name, t) in [
+        ("cut_line.xml", &text[..cut]),
+        ("cut_tag.xml", &text[..cut + 20]),
+    ] {
         let p = write(dir.path(), name, t);
-        let err = sumo::import(&fx("mini.net.xml"), &p, &fx("mini.tls.xml"), "lead00", &opts()).unwrap_err();
+        let err = sumo::import(
+            &fx("mini.net.xml"),
+            &p,
+            &fx("mini.tls.xml"),
+            "lead00",
+            &opts(),
+        )
+        .unwrap_err();
         let msg = err.to_string();
         assert!(matches!(err, ScenarioError::Syntax { .. }), "{msg}");
         assert!(msg.contains(name) && msg.contains("truncated"), "{msg}");
@@ -138,9 +174,15 @@ fn truncated_fcd_is_reported() {
     let gz = std::fs::read(fx("mini.fcd.xml.gz")).unwrap();
     let p = dir.path().join("cut.xml.gz");
     std::fs::write(&p, &gz[..gz.len() / 2]).unwrap();
-    let msg = sumo::import(&fx("mini.net.xml"), &p, &fx("mini.tls.xml"), "lead00", &opts())
-        .unwrap_err()
-        .to_string();
+    let msg = sumo::import(
+        &fx("mini.net.xml"),
+        &p,
+        &fx("mini.tls.xml"),
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(msg.contains("cut.xml.gz"), "{msg}");
 }
 
@@ -149,17 +191,35 @@ fn truncated_net_and_tls_are_reported() {
     let dir = tempfile::tempdir().unwrap();
     let net = std::fs::read_to_string(fx("mini.net.xml")).unwrap();
     let p = write(dir.path(), "cut.net.xml", &net[..net.len() * 2 / 3]);
-    let msg = sumo::import(&p, &fx("mini.fcd.xml.gz"), &fx("mini.tls.xml"), "lead00", &opts())
-        .unwrap_err()
-        .to_string();
-    assert!(msg.contains("cut.net.xml") && msg.contains("truncated"), "{msg}");
+    let msg = sumo::import(
+        &p,
+        &fx("mini.fcd.xml.gz"),
+        &fx("mini.tls.xml"),
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        msg.contains("cut.net.xml") && msg.contains("truncated"),
+        "{msg}"
+    );
 
     let tls = std::fs::read_to_string(fx("mini.tls.xml")).unwrap();
     let p = write(dir.path(), "cut.tls.xml", &tls[..tls.len() / 2]);
-    let msg = sumo::import(&fx("mini.net.xml"), &fx("mini.fcd.xml.gz"), &p, "lead00", &opts())
-        .unwrap_err()
-        .to_string();
-    assert!(msg.contains("cut.tls.xml") && msg.contains("truncated"), "{msg}");
+    let msg = sumo::import(
+        &fx("mini.net.xml"),
+        &fx("mini.fcd.xml.gz"),
+        &p,
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        msg.contains("cut.tls.xml") && msg.contains("truncated"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -170,10 +230,20 @@ fn vehicle_without_signal_is_reported() {
     let stripped = net.replace(" tl=\"J1\"", "").replace(" tl=\"J2\"", "");
     assert_ne!(stripped, net);
     let p = write(dir.path(), "plain.net.xml", &stripped);
-    let err = sumo::import(&p, &fx("mini.fcd.xml.gz"), &fx("mini.tls.xml"), "lead00", &opts()).unwrap_err();
+    let err = sumo::import(
+        &p,
+        &fx("mini.fcd.xml.gz"),
+        &fx("mini.tls.xml"),
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err();
     let msg = err.to_string();
     assert!(matches!(err, ScenarioError::NoSignal { .. }), "{msg}");
-    assert!(msg.contains("lead00") && msg.contains("never meets a traffic light"), "{msg}");
+    assert!(
+        msg.contains("lead00") && msg.contains("never meets a traffic light"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -187,26 +257,53 @@ fn inconsistent_files_are_reported() {
         .collect::<Vec<_>>()
         .join("\n");
     let p = write(dir.path(), "noj1.tls.xml", &no_j1);
-    let msg = sumo::import(&fx("mini.net.xml"), &fx("mini.fcd.xml.gz"), &p, "lead00", &opts())
-        .unwrap_err()
-        .to_string();
-    assert!(msg.contains("noj1.tls.xml") && msg.contains("`J1`"), "{msg}");
+    let msg = sumo::import(
+        &fx("mini.net.xml"),
+        &fx("mini.fcd.xml.gz"),
+        &p,
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        msg.contains("noj1.tls.xml") && msg.contains("`J1`"),
+        "{msg}"
+    );
 
     // state strings shorter than the net's link indices
     let short = regex_lite_replace_states(&tls);
     let p = write(dir.path(), "short.tls.xml", &short);
-    let msg = sumo::import(&fx("mini.net.xml"), &fx("mini.fcd.xml.gz"), &p, "lead00", &opts())
-        .unwrap_err()
-        .to_string();
-    assert!(msg.contains("short.tls.xml") && msg.contains("linkIndex"), "{msg}");
+    let msg = sumo::import(
+        &fx("mini.net.xml"),
+        &fx("mini.fcd.xml.gz"),
+        &p,
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        msg.contains("short.tls.xml") && msg.contains("linkIndex"),
+        "{msg}"
+    );
 
     // FCD on a lane the net does not have
     let fcd = fcd_text().replace("lane=\"W_J1_1\"", "lane=\"nowhere_0\"");
     let p = write(dir.path(), "wrong.fcd.xml", &fcd);
-    let msg = sumo::import(&fx("mini.net.xml"), &p, &fx("mini.tls.xml"), "lead00", &opts())
-        .unwrap_err()
-        .to_string();
-    assert!(msg.contains("wrong.fcd.xml") && msg.contains("nowhere_0"), "{msg}");
+    let msg = sumo::import(
+        &fx("mini.net.xml"),
+        &p,
+        &fx("mini.tls.xml"),
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        msg.contains("wrong.fcd.xml") && msg.contains("nowhere_0"),
+        "{msg}"
+    );
 
     // a gap in the vehicle's records (e.g. a teleport)
     let text = fcd_text();
@@ -224,17 +321,39 @@ fn inconsistent_files_are_reported() {
         out.push('\n');
     }
     let p = write(dir.path(), "gap.fcd.xml", &out);
-    let msg = sumo::import(&fx("mini.net.xml"), &p, &fx("mini.tls.xml"), "lead00", &opts())
-        .unwrap_err()
-        .to_string();
-    assert!(msg.contains("gap.fcd.xml") && msg.contains("not evenly spaced"), "{msg}");
+    let msg = sumo::import(
+        &fx("mini.net.xml"),
+        &p,
+        &fx("mini.tls.xml"),
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        msg.contains("gap.fcd.xml") && msg.contains("not evenly spaced"),
+        "{msg}"
+    );
 
     // not a SUMO network at all
-    let p = write(dir.path(), "wrong.net.xml", "<routes><vehicle id=\"x\"/></routes>");
-    let msg = sumo::import(&p, &fx("mini.fcd.xml.gz"), &fx("mini.tls.xml"), "lead00", &opts())
-        .unwrap_err()
-        .to_string();
-    assert!(msg.contains("wrong.net.xml") && msg.contains("<net>"), "{msg}");
+    let p = write(
+        dir.path(),
+        "wrong.net.xml",
+        "<routes><vehicle id=\"x\"/></routes>",
+    );
+    let msg = sumo::import(
+        &p,
+        &fx("mini.fcd.xml.gz"),
+        &fx("mini.tls.xml"),
+        "lead00",
+        &opts(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        msg.contains("wrong.net.xml") && msg.contains("<net>"),
+        "{msg}"
+    );
 }
 
 /// Cut every `state="..."` of the TLS log to 2 characters.

@@ -1,7 +1,7 @@
 //! `ecodrive scenario …`: list, show, check, plot and import traffic
 //! scenarios.
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use ecodrive::scenario::{self, sumo, AuditLimits, Scenario};
 use std::io::Write;
@@ -125,8 +125,8 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             }
             writeln!(
                 out,
-                "{:<22} {:>10} {:>11} {:>8} {:>6} {:>9}  {}",
-                "name", "duration_s", "distance_m", "signals", "stops", "mean_m/s", "description"
+                "{:<22} {:>10} {:>11} {:>8} {:>6} {:>9}  description",
+                "name", "duration_s", "distance_m", "signals", "stops", "mean_m/s"
             )?;
             for r in &rows {
                 match r {
@@ -175,15 +175,32 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             if json {
                 writeln!(out, "{}", serde_json::to_string_pretty(&rep)?)?;
             } else {
-                writeln!(out, "scenario {}: valid ({} samples, dt {} s)", sc.name, sc.lead.len(), sc.dt_s())?;
+                writeln!(
+                    out,
+                    "scenario {}: valid ({} samples, dt {} s)",
+                    sc.name,
+                    sc.lead.len(),
+                    sc.dt_s()
+                )?;
                 writeln!(
                     out,
                     "trip {:.1} s, {:.1} m, {} signals, {} stops, mean {:.2} m/s, top {:.2} m/s",
-                    rep.duration_s, rep.distance_m, rep.signals, rep.stops, rep.mean_speed_mps, rep.max_speed_mps
+                    rep.duration_s,
+                    rep.distance_m,
+                    rep.signals,
+                    rep.stops,
+                    rep.mean_speed_mps,
+                    rep.max_speed_mps
                 )?;
                 writeln!(out, "realism audit:")?;
                 for c in &rep.checks {
-                    writeln!(out, "  [{}] {:<13} {}", if c.passed { "pass" } else { "FAIL" }, c.name, c.detail)?;
+                    writeln!(
+                        out,
+                        "  [{}] {:<13} {}",
+                        if c.passed { "pass" } else { "FAIL" },
+                        c.name,
+                        c.detail
+                    )?;
                 }
                 if !rep.crossings.is_empty() {
                     writeln!(out, "signal crossings:")?;
@@ -207,11 +224,21 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             }
             out.flush()?;
             if !rep.passed {
-                bail!("scenario {} fails the realism audit: {}", sc.name, rep.failures.join("; "));
+                // Exit code 1 = audit failed, whatever main() does with
+                // errors (load and validation errors are returned as errors).
+                eprintln!(
+                    "error: scenario {} fails the realism audit: {}",
+                    sc.name,
+                    rep.failures.join("; ")
+                );
+                std::process::exit(1);
             }
             Ok(())
         }
-        ScenarioCommand::Plot { scenario: name, out: png } => {
+        ScenarioCommand::Plot {
+            scenario: name,
+            out: png,
+        } => {
             let sc = load(&name)?;
             scenario::plot::plot(&sc, &png).with_context(|| format!("cannot plot {name}"))?;
             eprintln!("wrote {}", png.display());
@@ -243,7 +270,8 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
                 .with_context(|| format!("cannot import vehicle `{vehicle}` from SUMO"))?;
             match dest {
                 Some(p) => {
-                    sc.write(&p).with_context(|| format!("cannot write {}", p.display()))?;
+                    sc.write(&p)
+                        .with_context(|| format!("cannot write {}", p.display()))?;
                     eprintln!(
                         "imported `{vehicle}` in {:.2} s: {:.1} s, {:.1} m, {} signals, {} stops -> {}",
                         t.elapsed().as_secs_f64(),
@@ -265,7 +293,10 @@ fn show(out: &mut impl Write, sc: &Scenario, samples: usize) -> Result<()> {
     writeln!(out, "name:          {}", sc.name)?;
     writeln!(out, "description:   {}", sc.description)?;
     if let Some(r) = &sc.reference_analog {
-        writeln!(out, "reference:     analog of reference vehicle {r} (docs/SPEC.md §10)")?;
+        writeln!(
+            out,
+            "reference:     analog of reference vehicle {r} (docs/SPEC.md §10)"
+        )?;
     }
     let m = &sc.metadata;
     writeln!(out, "source:        {}", m.source)?;
@@ -287,9 +318,12 @@ fn show(out: &mut impl Write, sc: &Scenario, samples: usize) -> Result<()> {
     if let Some(v) = &m.notes {
         writeln!(out, "notes:         {v}")?;
     }
-    let (vmax, amin, amax) = sc.lead.iter().fold((0.0_f64, 0.0_f64, 0.0_f64), |(v, lo, hi), s| {
-        (v.max(s.v), lo.min(s.a), hi.max(s.a))
-    });
+    let (vmax, amin, amax) = sc
+        .lead
+        .iter()
+        .fold((0.0_f64, 0.0_f64, 0.0_f64), |(v, lo, hi), s| {
+            (v.max(s.v), lo.min(s.a), hi.max(s.a))
+        });
     writeln!(
         out,
         "lead:          {} samples at {} s, {:.1} s, {:.1} m ({:.1} → {:.1} m), length {} m",
@@ -312,12 +346,19 @@ fn show(out: &mut impl Write, sc: &Scenario, samples: usize) -> Result<()> {
         .iter()
         .map(|p| format!("{:.0} m: {:.2}", p.from_m, p.value))
         .collect();
-    writeln!(out, "speed limit:   {} pieces (m/s) {}", sl.len(), abbreviate(&sl, 6))?;
+    writeln!(
+        out,
+        "speed limit:   {} pieces (m/s) {}",
+        sl.len(),
+        abbreviate(&sl, 6)
+    )?;
     let (gmin, gmax) = sc
         .grade
         .pieces
         .iter()
-        .fold((0.0_f64, 0.0_f64), |(lo, hi), p| (lo.min(p.value), hi.max(p.value)));
+        .fold((0.0_f64, 0.0_f64), |(lo, hi), p| {
+            (lo.min(p.value), hi.max(p.value))
+        });
     writeln!(
         out,
         "grade:         {} pieces, {:.2} % to {:.2} %",
@@ -350,7 +391,11 @@ fn show(out: &mut impl Write, sc: &Scenario, samples: usize) -> Result<()> {
         )?;
     }
     if samples > 0 {
-        writeln!(out, "{:>8} {:>10} {:>8} {:>8}", "t_s", "d_m", "v_mps", "a_mps2")?;
+        writeln!(
+            out,
+            "{:>8} {:>10} {:>8} {:>8}",
+            "t_s", "d_m", "v_mps", "a_mps2"
+        )?;
         for s in sc.lead.iter().take(samples) {
             writeln!(out, "{:>8.2} {:>10.3} {:>8.3} {:>8.3}", s.t, s.d, s.v, s.a)?;
         }
@@ -362,6 +407,10 @@ fn abbreviate(items: &[String], n: usize) -> String {
     if items.len() <= n {
         items.join(", ")
     } else {
-        format!("{}, … , {}", items[..n - 1].join(", "), items[items.len() - 1])
+        format!(
+            "{}, … , {}",
+            items[..n - 1].join(", "),
+            items[items.len() - 1]
+        )
     }
 }

@@ -75,6 +75,7 @@ pub fn plot(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(80)
+        .margin_right(80)
         .build_cartesian_2d(0.0..t_max, ylo..yhi)
         .map_err(|e| err(&e))?;
     ch.configure_mesh()
@@ -125,12 +126,15 @@ pub fn plot(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
     .map_err(|e| err(&e))?
     .label(format!("lead rear bumper (−{len} m)"))
     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], LEAD.mix(0.35).stroke_width(1)));
+    // signal ids in the right margin, next to their stop lines
     for s in &sc.signals {
-        ch.draw_series(std::iter::once(Text::new(
-            s.id.clone(),
-            (t_max * 0.004, s.stop_line_m + 5.0 * h),
-            ("sans-serif", 14).into_font().color(&RGBColor(40, 40, 40)),
-        )))
+        let (x, y) = ch.backend_coord(&(t_max, s.stop_line_m));
+        // backend_coord is in root pixels
+        root.draw_text(
+            &s.id,
+            &("sans-serif", 15).into_font().color(&RGBColor(40, 40, 40)),
+            (x + 8, y - 8),
+        )
         .map_err(|e| err(&e))?;
     }
     ch.configure_series_labels()
@@ -153,6 +157,7 @@ pub fn plot(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(80)
+        .margin_right(80)
         .build_cartesian_2d(0.0..t_max, 0.0..vmax)
         .map_err(|e| err(&e))?;
     ch.configure_mesh()

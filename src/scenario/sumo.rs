@@ -67,6 +67,17 @@ impl Default for ImportOptions {
     }
 }
 
+/// A `<connection>` as read: from, fromLane, to, toLane, via, tl, linkIndex.
+type Conn = (
+    String,
+    String,
+    String,
+    String,
+    Option<String>,
+    Option<String>,
+    Option<String>,
+);
+
 /// A lane of the network.
 #[derive(Debug, Clone)]
 struct Lane {
@@ -144,7 +155,10 @@ fn walk(
             ScenarioError::Syntax {
                 file: file.clone(),
                 location: format!("byte {}", reader.buffer_position()),
-                message: if msg.contains("end of file") || msg.contains("EOF") {
+                message: if msg.contains("end of input")
+                    || msg.contains("end of file")
+                    || msg.contains("EOF")
+                {
                     format!("truncated XML: {msg}")
                 } else {
                     msg
@@ -222,12 +236,16 @@ fn num(file: &str, element: &str, field: &str, s: Option<String>) -> Result<f64,
 }
 
 fn grade_pieces(shape: &str, length: f64) -> Vec<(f64, f64)> {
-    let pts: Vec<Vec<f64>> = shape
+    // SUMO writes "x,y,z", but omits z for points at z = 0 ("x,y").
+    let mut pts: Vec<Vec<f64>> = shape
         .split_whitespace()
         .map(|p| p.split(',').filter_map(|c| c.parse().ok()).collect())
         .collect();
-    if pts.len() < 2 || pts.iter().any(|p| p.len() < 3) {
+    if pts.len() < 2 || pts.iter().all(|p| p.len() < 3) || pts.iter().any(|p| p.len() < 2) {
         return vec![(0.0, 0.0)];
+    }
+    for p in &mut pts {
+        p.resize(3, 0.0);
     }
     let segs: Vec<(f64, f64)> = pts
         .windows(2)
@@ -256,8 +274,7 @@ impl Network {
         let mut edge_ix: HashMap<String, usize> = HashMap::new();
         let mut edge_lanes: Vec<Vec<usize>> = Vec::new();
         let mut cur_edge: Option<usize> = None;
-        let mut conns: Vec<(String, String, String, String, Option<String>, Option<String>, Option<String>)> =
-            Vec::new();
+        let mut conns: Vec<Conn> = Vec::new();
         let mut n_el = 0usize;
         walk(
             path,
@@ -473,12 +490,15 @@ fn read_fcd(path: &Path, vehicle: &str) -> Result<Fcd, ScenarioError> {
                             }
                             b"lane" => lane = Some(String::from_utf8_lossy(&a.value).into_owned()),
                             b"pos" => pos = Some(String::from_utf8_lossy(&a.value).into_owned()),
-                            b"speed" => speed = Some(String::from_utf8_lossy(&a.value).into_owned()),
+                            b"speed" => {
+                                speed = Some(String::from_utf8_lossy(&a.value).into_owned())
+                            }
                             _ => {}
                         }
                     }
                     if id_match {
-                        let el = format!("<timestep time=\"{time_text}\"> <vehicle id=\"{vehicle}\">");
+                        let el =
+                            format!("<timestep time=\"{time_text}\"> <vehicle id=\"{vehicle}\">");
                         let lane = lane.ok_or_else(|| {
                             ScenarioError::invalid(
                                 &file,
@@ -523,7 +543,10 @@ fn read_fcd(path: &Path, vehicle: &str) -> Result<Fcd, ScenarioError> {
 }
 
 /// Per traffic light: (time, state string) records in time order.
-fn read_tls(path: &Path, wanted: &[String]) -> Result<HashMap<String, Vec<(f64, String)>>, ScenarioError> {
+fn read_tls(
+    path: &Path,
+    wanted: &[String],
+) -> Result<HashMap<String, Vec<(f64, String)>>, ScenarioError> {
     let file = path.display().to_string();
     let mut out: HashMap<String, Vec<(f64, String)>> = HashMap::new();
     let mut count = 0usize;
@@ -618,7 +641,7 @@ pub fn import(
     let dt = recs[1].time - recs[0].time;
     for w in recs.windows(2) {
         let step = w[1].time - w[0].time;
-        if !(step > 0.0) || (step - dt).abs() > 1e-6 * dt.max(1.0) + 1e-6 {
+        if step.is_nan() || step <= 0.0 || (step - dt).abs() > 1e-6 * dt.max(1.0) + 1e-6 {
             return Err(ScenarioError::Inconsistent {
                 file: fcd_file,
                 message: format!(
@@ -649,7 +672,8 @@ pub fn import(
     let mut offset = 0.0;
     let mut route: Vec<String> = vec![net.lanes[cur].id.clone()];
     let mut speed_pairs = vec![(0.0, net.lanes[cur].speed)];
-    let mut grade_pairs: Vec<(f64, f64)> = net.lanes[cur].grade.iter().map(|&(p, g)| (p, g)).collect();
+    let mut grade_pairs: Vec<(f64, f64)> =
+        net.lanes[cur].grade.iter().map(|&(p, g)| (p, g)).collect();
     // (tls index, link index, stop line)
     let mut crossings: Vec<(usize, usize, f64)> = Vec::new();
     let mut d = Vec::with_capacity(recs.len());
@@ -787,10 +811,12 @@ pub fn import(
             },
         })
         .collect();
-    let mut grade_pairs = grade_pairs;
     grade_pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let sc = Scenario {
-        name: opts.name.clone().unwrap_or_else(|| format!("sumo-{vehicle}")),
+        name: opts
+            .name
+            .clone()
+            .unwrap_or_else(|| format!("sumo-{vehicle}")),
         description: format!("SUMO vehicle {vehicle}"),
         reference_analog: None,
         metadata: Metadata {

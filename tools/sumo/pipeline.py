@@ -475,7 +475,10 @@ def bundle(work: Path, seed: int, generator: str) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("step", choices=["net", "demand", "simulate", "bundle", "fixtures", "all"])
-    ap.add_argument("--work", type=Path, default=REPO / "out" / "sumo")
+    ap.add_argument("--work", type=Path, default=None,
+                    help="work directory (default out/sumo, out/sumo-fixture for fixtures)")
+    ap.add_argument("--dest", type=Path, default=REPO / "tests" / "fixtures" / "sumo",
+                    help="where the fixtures step writes mini.*")
     ap.add_argument("--seed", type=int, default=20261213)
     ap.add_argument("--end", type=float, default=3600.0, help="simulation end, s")
     ap.add_argument("--leads", type=int, default=40, help="candidate lead vehicles")
@@ -483,15 +486,16 @@ def main() -> None:
     ap.add_argument("--side-vph", type=float, default=130.0)
     ap.add_argument("--turn-vph", type=float, default=30.0)
     a = ap.parse_args()
-    generator = "python3 tools/sumo/pipeline.py " + " ".join(sys.argv[1:])
+    generator = (f"python3 tools/sumo/pipeline.py all --seed {a.seed} --end {a.end:g} --leads {a.leads} "
+                 f"--main-vph {a.main_vph:g} --side-vph {a.side_vph:g} --turn-vph {a.turn_vph:g}")
     check_sumo_version()
     if a.step == "fixtures":
-        work = REPO / "out" / "sumo-fixture"
+        work = a.work or REPO / "out" / "sumo-fixture"
         signals = build_net(work, FIXTURE_NODES)
         leads = write_demand(work, signals, a.seed, 700.0, 4, 700.0, 150.0, 40.0, warm=150.0, margin=300.0)
         # fixture leads depart early so the run stays short
         simulate(work, leads, a.seed, 700.0)
-        dest = REPO / "tests" / "fixtures" / "sumo"
+        dest = a.dest
         dest.mkdir(parents=True, exist_ok=True)
         shutil.copy(work / "corridor.net.xml", dest / "mini.net.xml")
         shutil.copy(work / "fcd.xml.gz", dest / "mini.fcd.xml.gz")
@@ -503,7 +507,7 @@ def main() -> None:
             + ", ".join(leads) + ".\n"
         )
         return
-    work = a.work
+    work = a.work or REPO / "out" / "sumo"
     if a.step in ("net", "all"):
         signals = build_net(work, MAIN_NODES)
         (work / "signals.json").write_text(json.dumps(signals))
