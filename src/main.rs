@@ -1,25 +1,16 @@
-//! The `ecodrive` command-line tool.
+//! The `ecodrive` command-line tool. See `ecodrive --help`.
 
 mod cli;
 
-use clap::{Parser, Subcommand};
+use clap::Parser;
 
-/// Predictive eco-driving of a connected dual-motor battery electric car.
-#[derive(Parser)]
-#[command(name = "ecodrive", version, about)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
-
-#[derive(Subcommand)]
-enum Command {
-    /// Traffic scenarios: list, show, check, plot, import from SUMO.
-    Scenario(cli::scenario::ScenarioArgs),
-}
-
-fn main() -> anyhow::Result<()> {
-    match Cli::parse().command {
-        Command::Scenario(args) => cli::scenario::run(args),
+fn main() -> std::process::ExitCode {
+    let args = cli::Cli::parse();
+    match cli::run(args) {
+        Ok(code) => code,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            std::process::ExitCode::from(2)
+        }
     }
 }

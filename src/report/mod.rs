@@ -5,6 +5,8 @@
 //! (`data/fonts/`, Bitstream Vera licence), so figures render identically on
 //! any machine without system fonts.
 
+pub mod motor_maps;
+
 use std::sync::Once;
 
 static FONT: &[u8] = include_bytes!("../../data/fonts/DejaVuSans.ttf");
