@@ -64,9 +64,10 @@ pub enum ScenarioCommand {
         /// Traffic-light log (SaveTLSSwitchStates / SaveTLSStates output).
         #[arg(long)]
         tls: PathBuf,
-        /// Vehicle id.
-        #[arg(long)]
-        vehicle: String,
+        /// SUMO vehicle id. (`--vehicle` is the global vehicle-preset
+        /// option of ecodrive, hence `--vehicle-id`.)
+        #[arg(long, visible_alias = "id", value_name = "ID")]
+        vehicle_id: String,
         /// Output scenario file (.json or .json.gz); default: stdout.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -248,7 +249,7 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             net,
             fcd,
             tls,
-            vehicle,
+            vehicle_id: vehicle,
             out: dest,
             name,
             length,

@@ -473,7 +473,7 @@ fn read_fcd(path: &Path, vehicle: &str) -> Result<Fcd, ScenarioError> {
                 b"vehicle" => {
                     let mut id_match = false;
                     let (mut lane, mut pos, mut speed) = (None, None, None);
-                    for a in e.attributes().flatten() {
+                    for a in e.attributes().with_checks(false).flatten() {
                         match a.key.as_ref() {
                             b"id" => {
                                 if a.value.as_ref() == target {

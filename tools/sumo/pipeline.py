@@ -371,7 +371,7 @@ def bundle(work: Path, seed: int, generator: str) -> None:
             "--net", str(work / "corridor.net.xml"),
             "--fcd", str(work / "fcd.xml.gz"),
             "--tls", str(work / "tls.xml"),
-            "--vehicle", vid,
+            "--vehicle-id", vid,
             "--name", f"corridor-{vid}",
             "--length", "4.8",
             "--seed", str(seed),
