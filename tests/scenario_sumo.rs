@@ -370,3 +370,79 @@ fn regex_lite_replace_states(tls: &str) -> String {
     out.push_str(rest);
     out
 }
+
+/// A hand-written network without internal lanes (`netconvert
+/// --no-internal-links` style) where the FCD skips a short lane entirely:
+/// the importer must recover the lane from the connections and keep the
+/// route distance continuous.
+#[test]
+fn network_without_internal_lanes_and_skipped_lane() {
+    let dir = tempfile::tempdir().unwrap();
+    let net = r#"<?xml version="1.0"?>
+<net version="1.20">
+  <edge id="A" from="n0" to="n1" priority="1">
+    <lane id="A_0" index="0" speed="15.00" length="100.00" shape="0,0 100,0"/>
+  </edge>
+  <edge id="B" from="n1" to="n2" priority="1">
+    <lane id="B_0" index="0" speed="10.00" length="0.50" shape="100,0 100.5,0"/>
+  </edge>
+  <edge id="C" from="n2" to="n3" priority="1">
+    <lane id="C_0" index="0" speed="15.00" length="200.00" shape="100.5,0,0 300.5,0,4"/>
+  </edge>
+  <tlLogic id="T" type="static" programID="0" offset="0">
+    <phase duration="30" state="G"/>
+    <phase duration="30" state="r"/>
+  </tlLogic>
+  <junction id="n1" type="traffic_light" x="100" y="0"/>
+  <connection from="A" to="B" fromLane="0" toLane="0" tl="T" linkIndex="0" dir="s" state="O"/>
+  <connection from="B" to="C" fromLane="0" toLane="0" dir="s" state="M"/>
+</net>
+"#;
+    let mut fcd = String::from("<fcd-export>\n");
+    // 10 m/s from pos 5 on A; 0.1 s steps; the records on B are dropped
+    let mut d: f64 = 5.0;
+    let mut t = 0.0;
+    let mut expected = Vec::new();
+    while d < 250.0 {
+        let (lane, pos) = if d <= 100.0 {
+            ("A_0", d)
+        } else if d <= 100.5 {
+            ("B_0", d - 100.0)
+        } else {
+            ("C_0", d - 100.5)
+        };
+        fcd.push_str(&format!("  <timestep time=\"{:.2}\">\n", 10.0 + t));
+        fcd.push_str(&format!(
+            "    <vehicle id=\"v\" lane=\"{lane}\" pos=\"{pos:.4}\" speed=\"10.0000\"/>\n"
+        ));
+        fcd.push_str(&format!(
+            "    <vehicle id=\"other\" lane=\"A_0\" pos=\"1.0\" speed=\"0\"/>\n  </timestep>\n"
+        ));
+        assert_ne!(lane, "B_0", "the test wants the short lane skipped");
+        expected.push(d);
+        d += 1.0;
+        t += 0.1;
+    }
+    fcd.push_str("</fcd-export>\n");
+    let tls = "<tlsStates>\n  <tlsState time=\"0.00\" id=\"T\" programID=\"0\" phase=\"0\" state=\"G\"/>\n  <tlsState time=\"30.00\" id=\"T\" programID=\"0\" phase=\"1\" state=\"r\"/>\n</tlsStates>\n";
+    let n = write(dir.path(), "x.net.xml", net);
+    let f = write(dir.path(), "x.fcd.xml", &fcd);
+    let l = write(dir.path(), "x.tls.xml", tls);
+    let sc = sumo::import(&n, &f, &l, "v", &opts()).unwrap();
+    assert_eq!(sc.lead.len(), expected.len());
+    for (s, e) in sc.lead.iter().zip(&expected) {
+        assert!((s.d - e).abs() < 1e-6, "t = {}: {} vs {e}", s.t, s.d);
+    }
+    assert_eq!(sc.signals.len(), 1);
+    assert_eq!(sc.signals[0].id, "T:0");
+    assert!((sc.signals[0].stop_line_m - 100.0).abs() < 1e-9);
+    // trip starts at SUMO time 10 s: green until scenario time 20 s, then red
+    assert_eq!(sc.metadata.time_offset_s, Some(10.0));
+    assert_eq!(sc.signals[0].state_at(19.9), ecodrive::scenario::SignalState::Green);
+    assert_eq!(sc.signals[0].state_at(20.0), ecodrive::scenario::SignalState::Red);
+    // speed limit follows the lanes, grade from the 3-D shape of C (4 m over 200 m)
+    assert_eq!(sc.speed_limit_at(50.0), 15.0);
+    assert_eq!(sc.speed_limit_at(100.2), 10.0);
+    assert!((sc.grade_at(150.0) - (4.0f64).atan2(200.0)).abs() < 1e-4, "{}", sc.grade_at(150.0));
+    assert_eq!(sc.grade_at(50.0), 0.0);
+}

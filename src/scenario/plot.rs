@@ -69,7 +69,11 @@ pub fn plot(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
     // --- time–space diagram
     let mut ch = ChartBuilder::on(&top)
         .caption(
-            "Time–space diagram (signal state of the lead's movement at each stop line)",
+            if sc.signals.is_empty() {
+                "Time–space diagram (no signals)"
+            } else {
+                "Time–space diagram (signal state of the lead's movement at each stop line)"
+            },
             ("sans-serif", 20),
         )
         .margin(15)
