@@ -25,6 +25,22 @@
 //!
 //! Loading validates everything (see [`validate`]); a violation is a
 //! [`ScenarioError`] naming the file, the row or element, and the field.
+//!
+//! # Example
+//!
+//! ```
+//! use ecodrive::scenario::{self, SignalState};
+//!
+//! let sc = scenario::load("analog-10196").unwrap(); // or a file path
+//! assert_eq!(sc.reference_analog.as_deref(), Some("10196"));
+//! assert!((sc.dt_s() - 0.1).abs() < 1e-12);
+//! let lead = sc.lead_at(12.3); // interpolated t, d, v, a
+//! let _rear_bumper_m = lead.d - sc.lead_length_m;
+//! let next = sc.signals.iter().find(|s| s.stop_line_m > lead.d).unwrap();
+//! let _must_stop = next.state_at(12.3) != SignalState::Green;
+//! let _v_max = sc.speed_limit_at(lead.d);
+//! let _phi = sc.grade_at(lead.d);
+//! ```
 
 pub mod audit;
 mod builtin;
