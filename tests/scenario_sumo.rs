@@ -415,9 +415,9 @@ fn network_without_internal_lanes_and_skipped_lane() {
         fcd.push_str(&format!(
             "    <vehicle id=\"v\" lane=\"{lane}\" pos=\"{pos:.4}\" speed=\"10.0000\"/>\n"
         ));
-        fcd.push_str(&format!(
-            "    <vehicle id=\"other\" lane=\"A_0\" pos=\"1.0\" speed=\"0\"/>\n  </timestep>\n"
-        ));
+        fcd.push_str(
+            "    <vehicle id=\"other\" lane=\"A_0\" pos=\"1.0\" speed=\"0\"/>\n  </timestep>\n",
+        );
         assert_ne!(lane, "B_0", "the test wants the short lane skipped");
         expected.push(d);
         d += 1.0;
@@ -438,11 +438,21 @@ fn network_without_internal_lanes_and_skipped_lane() {
     assert!((sc.signals[0].stop_line_m - 100.0).abs() < 1e-9);
     // trip starts at SUMO time 10 s: green until scenario time 20 s, then red
     assert_eq!(sc.metadata.time_offset_s, Some(10.0));
-    assert_eq!(sc.signals[0].state_at(19.9), ecodrive::scenario::SignalState::Green);
-    assert_eq!(sc.signals[0].state_at(20.0), ecodrive::scenario::SignalState::Red);
+    assert_eq!(
+        sc.signals[0].state_at(19.9),
+        ecodrive::scenario::SignalState::Green
+    );
+    assert_eq!(
+        sc.signals[0].state_at(20.0),
+        ecodrive::scenario::SignalState::Red
+    );
     // speed limit follows the lanes, grade from the 3-D shape of C (4 m over 200 m)
     assert_eq!(sc.speed_limit_at(50.0), 15.0);
     assert_eq!(sc.speed_limit_at(100.2), 10.0);
-    assert!((sc.grade_at(150.0) - (4.0f64).atan2(200.0)).abs() < 1e-4, "{}", sc.grade_at(150.0));
+    assert!(
+        (sc.grade_at(150.0) - (4.0f64).atan2(200.0)).abs() < 1e-4,
+        "{}",
+        sc.grade_at(150.0)
+    );
     assert_eq!(sc.grade_at(50.0), 0.0);
 }
