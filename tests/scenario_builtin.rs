@@ -40,14 +40,18 @@ fn every_shipped_scenario_passes_check() {
 
 #[test]
 fn reference_analogs_are_designated_with_close_durations() {
-    for (id, dur) in [
+    // the reference vehicles of docs/SPEC.md section 10
+    let expected = [
         ("101", 163.4),
         ("9799", 293.7),
         ("10196", 363.9),
         ("11084", 303.9),
-    ] {
-        let name = format!("analog-{id}");
-        let sc = scenario::load(&name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    ];
+    assert_eq!(scenario::REFERENCE_ANALOGS.len(), expected.len());
+    for ((id, name, dur), (eid, edur)) in scenario::REFERENCE_ANALOGS.into_iter().zip(expected) {
+        assert_eq!((id, dur), (eid, edur));
+        assert_eq!(name, format!("analog-{id}"));
+        let sc = scenario::load(name).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(sc.reference_analog.as_deref(), Some(id));
         let rel = (sc.duration_s() - dur).abs() / dur;
         assert!(rel < 0.06, "{name}: {} s vs {dur} s", sc.duration_s());

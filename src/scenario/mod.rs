@@ -55,6 +55,17 @@ use std::path::Path;
 pub use audit::{audit, AuditLimits, AuditReport};
 pub use builtin::{builtin, builtin_names, cycle_names};
 
+/// The reference-analog set: (reference vehicle id, built-in scenario name,
+/// reference trip duration in s) for the four vehicles of docs/SPEC.md §10.
+/// Each built-in carries the same designation in
+/// [`Scenario::reference_analog`].
+pub const REFERENCE_ANALOGS: [(&str, &str, f64); 4] = [
+    ("101", "analog-101", 163.4),
+    ("9799", "analog-9799", 293.7),
+    ("10196", "analog-10196", 363.9),
+    ("11084", "analog-11084", 303.9),
+];
+
 /// Version tag of the scenario file format written by this crate.
 pub const FORMAT_VERSION: &str = "ecodrive-scenario/1";
 
