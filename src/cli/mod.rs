@@ -3,6 +3,9 @@
 mod baseline;
 mod config;
 mod motors;
+pub mod ocp;
+mod reproduce;
+mod run;
 pub mod scenario;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +35,12 @@ pub enum Command {
     Config(config::ConfigArgs),
     /// Traffic scenarios: list, show, check, plot, import from SUMO.
     Scenario(scenario::ScenarioArgs),
+    /// Optimal control problem instances: solve, benchmark.
+    Ocp(ocp::OcpArgs),
+    /// One closed-loop MPC run on a scenario: time series, summary, figures.
+    Run(run::RunArgs),
+    /// The reference's benefit table and the distribution over the shipped set.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 /// Run a parsed command line.
@@ -42,6 +51,9 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Baseline(a) => baseline::run(&cfg, a),
         Command::Config(a) => config::run(&cfg, a),
         Command::Scenario(a) => scenario::run(a).map(|()| ExitCode::SUCCESS),
+        Command::Ocp(a) => ocp::run(a).map(|()| ExitCode::SUCCESS),
+        Command::Run(a) => run::run_cmd(&cfg, a),
+        Command::Reproduce(a) => reproduce::run(&cfg, a),
     }
 }
 

@@ -1,0 +1,121 @@
+//! `ecodrive ocp ...`: solve `ecodrive-ocp/1` instances, benchmark the
+//! solver.
+
+use anyhow::Context;
+use clap::{Args, Subcommand};
+use ecodrive::ocp::sequence::{run_sequence, summary};
+use ecodrive::ocp::{solve_instance, OcpInstance, SolveOptions};
+use std::path::PathBuf;
+
+/// Arguments of `ecodrive ocp`.
+#[derive(Args, Debug)]
+pub struct OcpArgs {
+    /// Subcommand.
+    #[command(subcommand)]
+    pub command: OcpCommand,
+}
+
+/// `ecodrive ocp` subcommands.
+#[derive(Subcommand, Debug)]
+pub enum OcpCommand {
+    /// Solve an instance and write an `ecodrive-ocp-solution/1` document.
+    Solve {
+        /// Instance file (`ecodrive-ocp/1`).
+        instance: PathBuf,
+        /// Output solution file (default: stdout).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Wall-time budget, s.
+        #[arg(long, default_value_t = 10.0)]
+        max_time: f64,
+    },
+    /// Benchmark: an MPC sequence of updates on a shifting stop-and-go lead
+    /// prediction (warm-started from the shifted previous solution), plus
+    /// cold solves of the same instances.
+    Bench {
+        /// Template instance (vehicle, motors, limits, weights).
+        template: PathBuf,
+        /// Horizon steps.
+        #[arg(long, default_value_t = 150)]
+        n: usize,
+        /// Number of MPC updates.
+        #[arg(long, default_value_t = 300)]
+        updates: usize,
+        /// Steps between updates.
+        #[arg(long, default_value_t = 10)]
+        shift: usize,
+        /// Also run the sequence cold (every update solved from scratch).
+        #[arg(long)]
+        cold: bool,
+    },
+}
+
+/// Run `ecodrive ocp`.
+pub fn run(args: OcpArgs) -> anyhow::Result<()> {
+    match args.command {
+        OcpCommand::Solve {
+            instance,
+            out,
+            max_time,
+        } => {
+            let text = std::fs::read_to_string(&instance)
+                .with_context(|| format!("reading {}", instance.display()))?;
+            let inst = OcpInstance::from_json(&text)
+                .with_context(|| format!("in {}", instance.display()))?;
+            let opts = SolveOptions {
+                max_time_s: max_time,
+                ..Default::default()
+            };
+            let res = solve_instance(&inst, &opts, None);
+            let doc = serde_json::to_string(&res.to_solution())?;
+            match out {
+                Some(p) => {
+                    std::fs::write(&p, doc).with_context(|| format!("writing {}", p.display()))?
+                }
+                None => println!("{doc}"),
+            }
+            eprintln!(
+                "{}: status {} objective {:.6} iterations {} ({} phases) time {:.2} ms max violation {:.2e}",
+                instance.display(),
+                res.status.as_str(),
+                res.objective,
+                res.iterations,
+                res.phases,
+                res.solve_time_s * 1e3,
+                res.max_violation
+            );
+            Ok(())
+        }
+        OcpCommand::Bench {
+            template,
+            n,
+            updates,
+            shift,
+            cold,
+        } => {
+            let text = std::fs::read_to_string(&template)
+                .with_context(|| format!("reading {}", template.display()))?;
+            let inst = OcpInstance::from_json(&text)
+                .with_context(|| format!("in {}", template.display()))?;
+            let opts = SolveOptions::default();
+            let modes: &[bool] = if cold { &[true, false] } else { &[true] };
+            for &warm in modes {
+                let st = run_sequence(&inst, n, updates, shift, warm, &opts);
+                let (med, p95, max) = summary(&st.times);
+                let its: Vec<f64> = st.iterations.iter().map(|&i| i as f64).collect();
+                let (imed, _, imax) = summary(&its);
+                println!(
+                    "{} N={n} updates={updates}: median {:.3} ms  p95 {:.3} ms  max {:.3} ms  iterations median {imed} max {imax}  failures {}  same-sign violations {}  worst violation {:.1e}",
+                    if warm { "warm" } else { "cold" },
+                    med * 1e3,
+                    p95 * 1e3,
+                    max * 1e3,
+                    st.failures,
+                    st.same_sign_violations,
+                    st.worst_violation
+                );
+            }
+            Ok(())
+        }
+    }
+}

@@ -1,0 +1,564 @@
+//! Solving an instance: initial guess, the same-sign strategy, warm starts
+//! and the `ecodrive-ocp-solution/1` document.
+
+use super::instance::{OcpInstance, Trajectory};
+use super::problem::{EcoOcp, SignPattern, BRAKE_UNIT, TORQUE_UNIT};
+use crate::solver::{Options, SolveResult, Solver, Status, WarmStart};
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+/// Format tag of a solution document.
+pub const SOLUTION_FORMAT: &str = "ecodrive-ocp-solution/1";
+
+/// A solution document, `ecodrive-ocp-solution/1`.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct OcpSolution {
+    /// Always `ecodrive-ocp-solution/1`.
+    pub format: String,
+    /// `optimal`, `acceptable`, `max_iterations`, `max_time`, `infeasible`
+    /// or `numerical_failure`.
+    pub status: String,
+    /// Objective `J` evaluated on the returned trajectories.
+    pub objective: f64,
+    /// Total interior-point iterations (all phases).
+    pub iterations: usize,
+    /// Solver wall time, s.
+    pub solve_time_s: f64,
+    /// Largest constraint violation (own units) on the returned point.
+    pub max_violation: f64,
+    /// States `[d, v, soc]`, k = 0..n.
+    pub x: Vec<[f64; 3]>,
+    /// Inputs `[t_front, t_rear, f_brake]`, k = 0..n−1.
+    pub u: Vec<[f64; 3]>,
+    /// Slacks `[s1, s2]`, k = 1..n.
+    pub s: Vec<[f64; 2]>,
+}
+
+/// Options of the OCP solve.
+#[derive(Debug, Clone)]
+pub struct SolveOptions {
+    /// Options of the interior-point solver (per phase).
+    pub ipm: Options,
+    /// Maximum refinement rounds of the same-sign pattern.
+    pub refine_rounds: usize,
+    /// Single-stage flips tried per round when the joint flip fails.
+    pub max_single_flips: usize,
+    /// Overall wall-time budget, s.
+    pub max_time_s: f64,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        Self {
+            ipm: Options::default(),
+            refine_rounds: 4,
+            max_single_flips: 3,
+            max_time_s: 10.0,
+        }
+    }
+}
+
+/// A primal–dual point of the internal formulation (for warm starts).
+#[derive(Debug, Clone)]
+pub struct PrimalDual {
+    /// Stage variables in internal units.
+    pub w: Vec<Vec<f64>>,
+    /// Dynamics multipliers.
+    pub lam: Vec<Vec<f64>>,
+    /// Lower-side row multipliers.
+    pub z_lo: Vec<Vec<f64>>,
+    /// Upper-side row multipliers.
+    pub z_hi: Vec<Vec<f64>>,
+}
+
+/// Result of an OCP solve.
+#[derive(Debug, Clone)]
+pub struct OcpResult {
+    /// Final status.
+    pub status: Status,
+    /// Returned trajectory in the format's units.
+    pub traj: Trajectory,
+    /// Objective evaluated on `traj` by the instance evaluator.
+    pub objective: f64,
+    /// Max violation evaluated on `traj` by the instance evaluator.
+    pub max_violation: f64,
+    /// Total iterations over all phases.
+    pub iterations: usize,
+    /// Number of interior-point solves (phases).
+    pub phases: usize,
+    /// Wall time, s.
+    pub solve_time_s: f64,
+    /// Primal–dual point for warm-starting the next solve.
+    pub primal_dual: PrimalDual,
+    /// The sign pattern used (k = 0..n−1).
+    pub pattern: Vec<SignPattern>,
+}
+
+impl OcpResult {
+    /// The solution document.
+    pub fn to_solution(&self) -> OcpSolution {
+        OcpSolution {
+            format: SOLUTION_FORMAT.to_string(),
+            status: self.status.as_str().to_string(),
+            objective: self.objective,
+            iterations: self.iterations,
+            solve_time_s: self.solve_time_s,
+            max_violation: self.max_violation,
+            x: self.traj.x.clone(),
+            u: self.traj.u.clone(),
+            s: self.traj.s.clone(),
+        }
+    }
+}
+
+/// Simple car-following rollout used as the cold-start primal guess
+/// (dynamically consistent; torque rates and envelopes respected).
+pub fn initial_guess(inst: &OcpInstance) -> Vec<Vec<f64>> {
+    let n = inst.n();
+    let dt = inst.horizon.dt;
+    let veh = &inst.vehicle;
+    let cf = &inst.car_following;
+    let rate = inst.limits.torque_rate_max * dt;
+    let mut w = Vec::with_capacity(n + 1);
+    let (mut d, mut v, mut soc) = (inst.initial.d, inst.initial.v, inst.initial.soc);
+    let (mut tfp, mut trp) = (inst.initial.t_front, inst.initial.t_rear);
+    for k in 0..=n {
+        let mut wk = vec![d / 1.0, v, soc, tfp / TORQUE_UNIT, trp / TORQUE_UNIT];
+        if k == n {
+            w.push(wk);
+            break;
+        }
+        // desired acceleration: track the terminal-gap set point
+        let gap = inst.lead.d[k] - d;
+        let want = cf.d_min + cf.h_head * inst.lead.v[k];
+        let mut a_des = 0.1 * (gap - want) + 0.5 * (inst.lead.v[k] - v);
+        a_des = a_des.clamp(inst.limits.a_min.max(-2.0), inst.limits.a_max.min(1.5));
+        if let Some(pu) = &inst.position_upper {
+            // brake for the nearest upcoming upper bound within the horizon
+            for (j, p) in pu.iter().enumerate().skip(k + 1) {
+                if let Some(p) = p {
+                    let dist = p - d - 1.0;
+                    let need = if dist > 0.1 {
+                        -v * v / (2.0 * dist)
+                    } else {
+                        -3.0
+                    };
+                    if need < a_des && (j - k) as f64 * dt * v > dist - 5.0 {
+                        a_des = need.max(inst.limits.a_min);
+                    }
+                    break;
+                }
+            }
+        }
+        let resist = inst.accel(k, v, 0.0, 0.0, 0.0);
+        let f_need = veh.mass * (a_des - resist);
+        let t_need = f_need / veh.ratio;
+        let om = veh.ratio * v;
+        let ef = &inst.motors.front.envelope;
+        let er = &inst.motors.rear.envelope;
+        let mut tf = (0.5 * t_need).clamp(ef.t_min_at(om).0, ef.t_max_at(om).0);
+        let mut tr = (t_need - tf).clamp(er.t_min_at(om).0, er.t_max_at(om).0);
+        tf = tf.clamp(tfp - rate, tfp + rate);
+        tr = tr.clamp(trp - rate, trp + rate);
+        let mut fb = 0.0;
+        let t_have = tf + tr;
+        if t_need < t_have && t_need < 0.0 {
+            fb = ((t_have - t_need) * veh.ratio).min(inst.limits.f_brake_max);
+        }
+        // keep the power within the battery limits
+        let mut p = inst.battery_power(v, tf, tr);
+        let mut shrink = 0;
+        while (p > inst.battery.p_max || p < inst.battery.p_min) && shrink < 30 {
+            tf *= 0.8;
+            tr *= 0.8;
+            p = inst.battery_power(v, tf, tr);
+            shrink += 1;
+        }
+        wk.extend_from_slice(&[tf / TORQUE_UNIT, tr / TORQUE_UNIT, fb / BRAKE_UNIT]);
+        w.push(wk);
+        let a = inst.accel(k, v, tf, tr, fb);
+        let cur = inst.battery_current(p);
+        d += dt * v;
+        v = (v + dt * a).max(0.0);
+        soc -= dt * cur / inst.battery.capacity_as;
+        if !soc.is_finite() {
+            soc = inst.initial.soc;
+        }
+        tfp = tf;
+        trp = tr;
+    }
+    w
+}
+
+/// Convert internal stage variables to a trajectory in format units.
+pub fn to_trajectory(inst: &OcpInstance, w: &[Vec<f64>]) -> Trajectory {
+    let n = inst.n();
+    let prob = EcoOcp::new(inst);
+    let mut t = Trajectory {
+        x: Vec::with_capacity(n + 1),
+        u: Vec::with_capacity(n),
+        s: Vec::with_capacity(n),
+    };
+    for (k, wk) in w.iter().enumerate() {
+        t.x.push([wk[0], wk[1], wk[2]]);
+        if k < n {
+            t.u.push([wk[5] * TORQUE_UNIT, wk[6] * TORQUE_UNIT, wk[7] * BRAKE_UNIT]);
+        }
+        if k >= 1 {
+            let (r1, r2) = prob.soft_residuals(k, wk[0], wk[1]);
+            t.s.push([r1.max(0.0), r2.max(0.0)]);
+        }
+    }
+    t
+}
+
+/// Sign pattern from a primal(–dual) point: the quadrant of the total
+/// torque; for stages whose torques both sit at zero, the side the sign-row
+/// multipliers push towards (if known).
+fn pattern_from(
+    w: &[Vec<f64>],
+    z: Option<(&[Vec<f64>], &[Vec<f64>])>,
+    n: usize,
+) -> Vec<SignPattern> {
+    (0..n)
+        .map(|k| {
+            let (tf, tr) = (w[k][5], w[k][6]);
+            if tf.abs() + tr.abs() < 1e-5 {
+                if let Some((zl, zh)) = z {
+                    let push_neg = zl[k][9] + zl[k][10];
+                    let push_pos = zh[k][9] + zh[k][10];
+                    if push_neg > push_pos + 1e-9 {
+                        return SignPattern::Negative;
+                    }
+                    if push_pos > push_neg + 1e-9 {
+                        return SignPattern::Positive;
+                    }
+                }
+            }
+            if tf + tr >= 0.0 {
+                SignPattern::Positive
+            } else {
+                SignPattern::Negative
+            }
+        })
+        .collect()
+}
+
+/// Project the torques of stage variables onto a sign pattern.
+fn project(w: &mut [Vec<f64>], pattern: &[SignPattern]) {
+    for (k, p) in pattern.iter().enumerate() {
+        for j in [5, 6] {
+            match p {
+                SignPattern::Positive => w[k][j] = w[k][j].max(0.0),
+                SignPattern::Negative => w[k][j] = w[k][j].min(0.0),
+                SignPattern::Free => {}
+            }
+        }
+    }
+}
+
+/// Reusable solver workspace (keeps the interior-point buffers between
+/// solves of the same horizon, e.g. across MPC updates).
+#[derive(Debug, Clone, Default)]
+pub struct OcpWorkspace {
+    solver: Option<Solver>,
+}
+
+struct Runner<'a> {
+    inst: &'a OcpInstance,
+    opts: &'a SolveOptions,
+    ws: &'a mut OcpWorkspace,
+    t0: Instant,
+    iterations: usize,
+    phases: usize,
+}
+
+impl Runner<'_> {
+    fn run(&mut self, pattern: &[SignPattern], start: &WarmStart) -> SolveResult {
+        let mut prob = EcoOcp::new(self.inst);
+        prob.pattern = pattern.to_vec();
+        let mut o = self.opts.ipm.clone();
+        o.max_time_s = (self.opts.max_time_s - self.t0.elapsed().as_secs_f64()).max(1e-3);
+        let fits = self.ws.solver.as_ref().is_some_and(|s| s.fits(&prob));
+        if !fits {
+            self.ws.solver = Some(Solver::new(&prob));
+        }
+        let solver = self.ws.solver.as_mut().expect("workspace");
+        let r = solver.solve(&prob, &o, start);
+        self.iterations += r.iterations;
+        self.phases += 1;
+        r
+    }
+}
+
+fn warm_from(r: &SolveResult, mu: f64) -> WarmStart {
+    WarmStart {
+        w: r.w.clone(),
+        lam: Some(r.lam.clone()),
+        z_lo: Some(r.z_lo.clone()),
+        z_hi: Some(r.z_hi.clone()),
+        mu: Some(mu),
+    }
+}
+
+/// Candidate stages for a quadrant flip, from first-order information at
+/// the solution of a fixed-pattern solve:
+///
+/// - both torques sit at zero and a sign-row multiplier pushes across (a
+///   descent direction into the other quadrant exists there);
+/// - the stage lies at a switch between quadrants (a neighbour has the
+///   other sign) and one of its torques sits at zero with its multiplier
+///   pushing across: moving the switch by one stage may pay off through the
+///   torque-rate coupling.
+///
+/// A candidate must promise a first-order gain `push·Δ` (Δ = the largest
+/// torque move one stage allows, `torque_rate_max·dt`) of at least
+/// `min_gain` (the objective tolerance); the push is returned as strength.
+fn flip_candidates(
+    r: &SolveResult,
+    pattern: &[SignPattern],
+    delta: f64,
+    min_gain: f64,
+) -> Vec<(usize, f64)> {
+    let mut out = Vec::new();
+    let thr = (min_gain / delta.max(1e-12)).max(1e-9);
+    let zero = 1e-5;
+    let n = pattern.len();
+    for (k, p) in pattern.iter().enumerate() {
+        let (tf, tr) = (r.w[k][5], r.w[k][6]);
+        // rows 9 and 10 are the sign rows
+        let (pf, pr) = match p {
+            SignPattern::Positive => (r.z_lo[k][9], r.z_lo[k][10]),
+            SignPattern::Negative => (r.z_hi[k][9], r.z_hi[k][10]),
+            SignPattern::Free => continue,
+        };
+        let both_zero = tf.abs() <= zero && tr.abs() <= zero;
+        if both_zero && pf.max(pr) > thr {
+            out.push((k, pf.max(pr)));
+            continue;
+        }
+        let boundary = (k > 0 && pattern[k - 1] != *p) || (k + 1 < n && pattern[k + 1] != *p);
+        let pinned_push = (tf.abs() <= zero && pf > thr) || (tr.abs() <= zero && pr > thr);
+        if boundary && pinned_push {
+            out.push((k, pf.max(pr)));
+        }
+    }
+    out.sort_by(|a, b| b.1.total_cmp(&a.1));
+    out
+}
+
+fn better(a: &SolveResult, b: &SolveResult) -> bool {
+    // is `a` better than `b`?
+    let ok_a = a.status.is_success();
+    let ok_b = b.status.is_success();
+    if ok_a != ok_b {
+        return ok_a;
+    }
+    if ok_a {
+        a.objective < b.objective
+    } else {
+        a.primal_inf < b.primal_inf
+    }
+}
+
+/// Solve an instance. With `warm = Some(..)` (a previous solution shifted
+/// to this instance), the same-sign pattern is taken from the warm start;
+/// otherwise a relaxed solve (without `T_f·T_r ≥ 0`) chooses it. See
+/// `docs/SOLVER.md` for the strategy.
+pub fn solve_instance(
+    inst: &OcpInstance,
+    opts: &SolveOptions,
+    warm: Option<&PrimalDual>,
+) -> OcpResult {
+    solve_instance_with(&mut OcpWorkspace::default(), inst, opts, warm)
+}
+
+/// [`solve_instance`] with a reusable workspace.
+pub fn solve_instance_with(
+    ws: &mut OcpWorkspace,
+    inst: &OcpInstance,
+    opts: &SolveOptions,
+    warm: Option<&PrimalDual>,
+) -> OcpResult {
+    let t0 = Instant::now();
+    let n = inst.n();
+    let mut runner = Runner {
+        inst,
+        opts,
+        ws,
+        t0,
+        iterations: 0,
+        phases: 0,
+    };
+    let free = vec![SignPattern::Free; n];
+    let (mut res, mut pattern) = match warm {
+        Some(pd) => {
+            let start = WarmStart {
+                w: pd.w.clone(),
+                lam: Some(pd.lam.clone()),
+                z_lo: Some(pd.z_lo.clone()),
+                z_hi: Some(pd.z_hi.clone()),
+                mu: Some(1e-4),
+            };
+            if inst.options.same_sign_torques {
+                let pattern = pattern_from(&pd.w, Some((&pd.z_lo, &pd.z_hi)), n);
+                let mut start = start;
+                project(&mut start.w, &pattern);
+                (runner.run(&pattern, &start), pattern)
+            } else {
+                (runner.run(&free, &start), free.clone())
+            }
+        }
+        None => {
+            let start = WarmStart {
+                w: initial_guess(inst),
+                ..Default::default()
+            };
+            let relaxed = runner.run(&free, &start);
+            if inst.options.same_sign_torques {
+                let pattern = pattern_from(&relaxed.w, None, n);
+                let mut ws = warm_from(&relaxed, 1e-4);
+                project(&mut ws.w, &pattern);
+                let r = runner.run(&pattern, &ws);
+                (r, pattern)
+            } else {
+                (relaxed, free.clone())
+            }
+        }
+    };
+    if inst.options.same_sign_torques {
+        for _ in 0..opts.refine_rounds {
+            if t0.elapsed().as_secs_f64() > opts.max_time_s {
+                break;
+            }
+            let delta = inst.limits.torque_rate_max * inst.horizon.dt / TORQUE_UNIT;
+            let min_gain = 1e-5 * res.objective.abs().max(1.0);
+            let flips = flip_candidates(&res, &pattern, delta, min_gain);
+            if std::env::var_os("ECODRIVE_SEQ_TRACE").is_some() {
+                eprintln!(
+                    "flips {:?} it so far {} J {}",
+                    flips, runner.iterations, res.objective
+                );
+            }
+            if flips.is_empty() {
+                break;
+            }
+            // trial sets: all non-adjacent candidates (strongest first), then
+            // single candidates
+            let mut trials: Vec<Vec<usize>> = Vec::new();
+            let mut set: Vec<usize> = Vec::new();
+            for &(k, _) in &flips {
+                if !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
+                    set.push(k);
+                }
+            }
+            trials.push(set);
+            for &(k, _) in flips.iter().take(opts.max_single_flips) {
+                if trials.iter().all(|t| t != &vec![k]) {
+                    trials.push(vec![k]);
+                }
+            }
+            let mut improved = false;
+            for t in trials {
+                if t0.elapsed().as_secs_f64() > opts.max_time_s {
+                    break;
+                }
+                let mut p2 = pattern.clone();
+                for &k in &t {
+                    p2[k] = match p2[k] {
+                        SignPattern::Positive => SignPattern::Negative,
+                        SignPattern::Negative => SignPattern::Positive,
+                        SignPattern::Free => SignPattern::Free,
+                    };
+                }
+                let ws = warm_from(&res, 1e-5);
+                let r2 = runner.run(&p2, &ws);
+                let significant =
+                    r2.objective < res.objective - 1e-8 * res.objective.abs().max(1.0);
+                if better(&r2, &res) && (significant || !res.status.is_success()) {
+                    res = r2;
+                    pattern = p2;
+                    improved = true;
+                    break;
+                }
+            }
+            if !improved {
+                break;
+            }
+        }
+    }
+    let traj = to_trajectory(inst, &res.w);
+    let ev = inst.evaluate(&traj);
+    OcpResult {
+        status: res.status,
+        traj,
+        objective: ev.objective,
+        max_violation: ev.max_violation,
+        iterations: runner.iterations,
+        phases: runner.phases,
+        solve_time_s: t0.elapsed().as_secs_f64(),
+        primal_dual: PrimalDual {
+            w: res.w,
+            lam: res.lam,
+            z_lo: res.z_lo,
+            z_hi: res.z_hi,
+        },
+        pattern,
+    }
+}
+
+/// Shift a primal–dual point by `steps` stages for the next MPC update:
+/// stage k takes stage k+steps; beyond the end the last input and the last
+/// stage's state and slacks are repeated.
+pub fn shift(pd: &PrimalDual, steps: usize) -> PrimalDual {
+    let n = pd.w.len() - 1;
+    let mut out = pd.clone();
+    for k in 0..=n {
+        let src = (k + steps).min(n);
+        // states from `src`, inputs from the last stage that has them
+        out.w[k][..5].copy_from_slice(&pd.w[src][..5]);
+        if k < n {
+            let usrc = src.min(n - 1);
+            out.w[k][5..8].copy_from_slice(&pd.w[usrc][5..8]);
+        }
+        out.lam[k].copy_from_slice(&pd.lam[src]);
+        // row multipliers: control rows (11) then state rows (3)
+        for (dst, srcv) in [(&mut out.z_lo, &pd.z_lo), (&mut out.z_hi, &pd.z_hi)] {
+            if k < n {
+                let csrc = src.min(n - 1);
+                dst[k][..11].copy_from_slice(&srcv[csrc][..11]);
+            }
+            if k >= 1 {
+                let st = &srcv[src];
+                let (ls, ld) = (st.len(), dst[k].len());
+                let rows = [st[ls - 3], st[ls - 2], st[ls - 1]];
+                dst[k][ld - 3..].copy_from_slice(&rows);
+            }
+        }
+    }
+    out
+}
+
+/// [`shift`] followed by a re-simulation of the tail: the last `steps`
+/// stages' states are rolled out with the instance's dynamics from the
+/// repeated last input, so the warm start is dynamically consistent.
+pub fn shift_for(inst: &OcpInstance, pd: &PrimalDual, steps: usize) -> PrimalDual {
+    use crate::solver::{OcpProblem, StageValues};
+    let mut out = shift(pd, steps);
+    let n = inst.n();
+    let prob = EcoOcp::new(inst);
+    let mut v = StageValues {
+        cost: 0.0,
+        f: vec![0.0; 5],
+        g: vec![0.0; prob.dims(1).ng],
+    };
+    let start = n.saturating_sub(steps + 1);
+    for k in start..n {
+        if prob.eval_values(k, &out.w[k], &mut v).is_err() {
+            break;
+        }
+        let f = v.f.clone();
+        out.w[k + 1][..5].copy_from_slice(&f);
+    }
+    out
+}

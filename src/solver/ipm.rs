@@ -1,0 +1,1029 @@
+//! The interior-point iteration with Riccati-based Newton steps.
+//!
+//! Every finite side of a row `lo ≤ g(w) ≤ hi` becomes a *side*
+//! `h = σ·(g − b) ≥ 0` (σ = +1, b = lo for a lower side; σ = −1, b = hi for
+//! an upper side) with a slack `s > 0` (`h − s = 0`, infeasible start
+//! allowed) and a multiplier `z > 0`. Slacks and multipliers are eliminated
+//! stage-locally (barrier condensation), so each Newton step is an
+//! equality-constrained stage-wise QP solved by a Riccati recursion.
+
+use super::dense::{axpy, back_subst, cholesky, forward_subst};
+use super::{OcpProblem, Options, SolveResult, StageDerivs, StageValues, Status, WarmStart};
+use std::time::Instant;
+
+#[derive(Debug, Clone)]
+struct Stage {
+    nx: usize,
+    nu: usize,
+    ng: usize,
+    n: usize,
+    nx1: usize,
+    // rows
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    row_ptr: Vec<usize>,
+    row_cols: Vec<usize>,
+    nu_g: Vec<f64>,
+    row_sig: Vec<f64>,
+    row_eta: Vec<f64>,
+    // sides
+    side_row: Vec<usize>,
+    side_sign: Vec<f64>,
+    side_bound: Vec<f64>,
+    s: Vec<f64>,
+    z: Vec<f64>,
+    st: Vec<f64>,
+    ds: Vec<f64>,
+    dz: Vec<f64>,
+    // primal/dual
+    w: Vec<f64>,
+    wt: Vec<f64>,
+    dw: Vec<f64>,
+    lam: Vec<f64>,
+    lam_plus: Vec<f64>,
+    best_w: Vec<f64>,
+    // evaluations
+    der: StageDerivs,
+    valt: StageValues,
+    // Riccati
+    hq: Vec<f64>,
+    q: Vec<f64>,
+    pm: Vec<f64>,
+    pv: Vec<f64>,
+    rl: Vec<f64>,
+    sbar: Vec<f64>,
+    kv: Vec<f64>,
+}
+
+/// Reusable workspace of the solver (all buffers allocated once per
+/// problem shape; a solve does not allocate inside its iteration loop).
+#[derive(Debug, Clone)]
+pub struct Solver {
+    nn: usize,
+    st: Vec<Stage>,
+    scratch_b: Vec<f64>,
+    scratch_c: Vec<f64>,
+    scratch_v: Vec<f64>,
+    scratch_v2: Vec<f64>,
+    lam_tmp: Vec<f64>,
+    obj_scale: f64,
+}
+
+/// Solve a problem from a starting point (convenience wrapper that builds a
+/// fresh [`Solver`]).
+pub fn solve<P: OcpProblem>(prob: &P, opts: &Options, start: &WarmStart) -> SolveResult {
+    Solver::new(prob).solve(prob, opts, start)
+}
+
+struct Filter {
+    entries: Vec<(f64, f64)>,
+}
+
+impl Filter {
+    fn acceptable(&self, theta: f64, phi: f64) -> bool {
+        self.entries.iter().all(|&(t, p)| theta < t || phi < p)
+    }
+    fn add(&mut self, theta: f64, phi: f64) {
+        self.entries.retain(|&(t, p)| !(t >= theta && p >= phi));
+        self.entries.push((theta, phi));
+    }
+}
+
+struct Errors {
+    dual: f64,
+    primal: f64,
+    c0: f64,
+    cmin: f64,
+    sd: f64,
+    sc: f64,
+}
+
+impl Solver {
+    /// Workspace for the shape of `prob`.
+    pub fn new<P: OcpProblem>(prob: &P) -> Self {
+        let nn = prob.horizon();
+        let mut maxn = 0;
+        let st: Vec<Stage> = (0..=nn)
+            .map(|k| {
+                let d = prob.dims(k);
+                let nx1 = if k < nn { prob.dims(k + 1).nx } else { 0 };
+                let n = d.nx + d.nu;
+                maxn = maxn.max(n);
+                let pattern = prob.jacobian_pattern(k);
+                let mut row_ptr = vec![0];
+                let mut row_cols = Vec::new();
+                for i in 0..d.ng {
+                    match &pattern {
+                        Some(p) if p.len() == d.ng => {
+                            row_cols.extend(p[i].iter().copied().filter(|&c| c < n))
+                        }
+                        _ => row_cols.extend(0..n),
+                    }
+                    row_ptr.push(row_cols.len());
+                }
+                let z = |m: usize| vec![0.0; m];
+                Stage {
+                    nx: d.nx,
+                    nu: d.nu,
+                    ng: d.ng,
+                    n,
+                    nx1,
+                    lo: z(d.ng),
+                    hi: z(d.ng),
+                    row_ptr,
+                    row_cols,
+                    nu_g: z(d.ng),
+                    row_sig: z(d.ng),
+                    row_eta: z(d.ng),
+                    side_row: Vec::with_capacity(2 * d.ng),
+                    side_sign: Vec::with_capacity(2 * d.ng),
+                    side_bound: Vec::with_capacity(2 * d.ng),
+                    s: Vec::with_capacity(2 * d.ng),
+                    z: Vec::with_capacity(2 * d.ng),
+                    st: Vec::with_capacity(2 * d.ng),
+                    ds: Vec::with_capacity(2 * d.ng),
+                    dz: Vec::with_capacity(2 * d.ng),
+                    w: z(n),
+                    wt: z(n),
+                    dw: z(n),
+                    lam: z(d.nx),
+                    lam_plus: z(d.nx),
+                    best_w: z(n),
+                    der: StageDerivs {
+                        val: StageValues {
+                            cost: 0.0,
+                            f: z(nx1),
+                            g: z(d.ng),
+                        },
+                        grad: z(n),
+                        fjac: z(nx1 * n),
+                        gjac: z(d.ng * n),
+                        hess: z(n * n),
+                    },
+                    valt: StageValues {
+                        cost: 0.0,
+                        f: z(nx1),
+                        g: z(d.ng),
+                    },
+                    hq: z(n * n),
+                    q: z(n),
+                    pm: z(d.nx * d.nx),
+                    pv: z(d.nx),
+                    rl: z(d.nu * d.nu),
+                    sbar: z(d.nu * d.nx),
+                    kv: z(d.nu),
+                }
+            })
+            .collect();
+        Solver {
+            nn,
+            st,
+            scratch_b: vec![0.0; maxn * maxn],
+            scratch_c: vec![0.0; maxn * maxn],
+            scratch_v: vec![0.0; maxn],
+            scratch_v2: vec![0.0; maxn],
+            lam_tmp: vec![0.0; maxn],
+            obj_scale: 1.0,
+        }
+    }
+
+    /// Whether this workspace fits the shape of `prob`.
+    pub fn fits<P: OcpProblem>(&self, prob: &P) -> bool {
+        prob.horizon() == self.nn
+            && self.st.iter().enumerate().all(|(k, s)| {
+                let d = prob.dims(k);
+                d.nx == s.nx && d.nu == s.nu && d.ng == s.ng
+            })
+    }
+
+    fn eval_all_derivs<P: OcpProblem>(&mut self, prob: &P) -> bool {
+        let inv = 1.0 / self.obj_scale;
+        let sc = self.obj_scale;
+        for k in 0..=self.nn {
+            let (head, tail) = self.st.split_at_mut(k + 1);
+            let s = &mut head[k];
+            s.nu_g.iter_mut().for_each(|v| *v = 0.0);
+            for j in 0..s.z.len() {
+                s.nu_g[s.side_row[j]] -= s.side_sign[j] * s.z[j] * inv;
+            }
+            let nx1 = s.nx1;
+            if nx1 > 0 {
+                for i in 0..nx1 {
+                    self.lam_tmp[i] = tail[0].lam[i] * inv;
+                }
+            }
+            if prob
+                .eval_derivs(k, &s.w, &self.lam_tmp[..nx1], &s.nu_g, &mut s.der)
+                .is_err()
+            {
+                return false;
+            }
+            let d = &mut s.der;
+            d.val.cost *= sc;
+            if !d.val.cost.is_finite() {
+                return false;
+            }
+            for v in d.grad.iter_mut() {
+                *v *= sc;
+            }
+            for v in d.hess.iter_mut() {
+                *v *= sc;
+            }
+            if !all_finite(&d.grad)
+                || !all_finite(&d.hess)
+                || !all_finite(&d.fjac)
+                || !all_finite(&d.gjac)
+            {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// (θ = ℓ1 residual, cost, Σ ln s, max true violation) at the current
+    /// or the trial point.
+    fn theta_phi(&self, trial: bool) -> (f64, f64, f64, f64) {
+        let mut theta = 0.0;
+        let mut cost = 0.0;
+        let mut lnsum = 0.0;
+        let mut viol = 0.0f64;
+        for k in 0..=self.nn {
+            let s = &self.st[k];
+            let (v, slack) = if trial {
+                (&s.valt, &s.st)
+            } else {
+                (&s.der.val, &s.s)
+            };
+            cost += v.cost;
+            if k < self.nn {
+                let wn = if trial {
+                    &self.st[k + 1].wt
+                } else {
+                    &self.st[k + 1].w
+                };
+                for i in 0..s.nx1 {
+                    let c = (v.f[i] - wn[i]).abs();
+                    theta += c;
+                    viol = viol.max(c);
+                }
+            }
+            let mut prod = 1.0f64;
+            for j in 0..slack.len() {
+                let h = s.side_sign[j] * (v.g[s.side_row[j]] - s.side_bound[j]);
+                theta += (h - slack[j]).abs();
+                prod *= slack[j];
+                if j % 8 == 7 {
+                    lnsum += if prod.is_normal() {
+                        prod.ln()
+                    } else {
+                        slack[j - 7..=j].iter().map(|x| x.ln()).sum()
+                    };
+                    prod = 1.0;
+                }
+                viol = viol.max(-h);
+            }
+            let rem = slack.len() % 8;
+            lnsum += if prod.is_normal() {
+                prod.ln()
+            } else {
+                slack[slack.len() - rem..].iter().map(|x| x.ln()).sum()
+            };
+        }
+        (theta, cost, lnsum, viol)
+    }
+
+    fn errors(&mut self) -> Errors {
+        let mut dual = 0.0f64;
+        let mut primal = 0.0f64;
+        let mut c0 = 0.0f64;
+        let mut cmin = f64::INFINITY;
+        let mut sum_mult = 0.0;
+        let mut cnt_mult = 0usize;
+        let mut sum_z = 0.0;
+        let mut cnt_z = 0usize;
+        let r = &mut self.scratch_v;
+        for k in 0..=self.nn {
+            let s = &self.st[k];
+            let (nx, n) = (s.nx, s.n);
+            let d = &s.der;
+            let r = &mut r[..n];
+            r.copy_from_slice(&d.grad);
+            if k < self.nn {
+                let ln = &self.st[k + 1].lam;
+                for i in 0..s.nx1 {
+                    let l = ln[i];
+                    if l == 0.0 {
+                        continue;
+                    }
+                    for (rj, fj) in r.iter_mut().zip(&d.fjac[i * n..(i + 1) * n]) {
+                        *rj += fj * l;
+                    }
+                }
+                for i in 0..s.nx1 {
+                    primal = primal.max((d.val.f[i] - self.st[k + 1].w[i]).abs());
+                    sum_mult += ln[i].abs();
+                    cnt_mult += 1;
+                }
+            }
+            if k >= 1 {
+                for j in 0..nx {
+                    r[j] -= s.lam[j];
+                }
+            }
+            for j in 0..s.z.len() {
+                let i = s.side_row[j];
+                let m = -s.side_sign[j] * s.z[j];
+                for p in s.row_ptr[i]..s.row_ptr[i + 1] {
+                    let c = s.row_cols[p];
+                    r[c] += d.gjac[i * n + c] * m;
+                }
+                let h = s.side_sign[j] * (d.val.g[i] - s.side_bound[j]);
+                primal = primal.max((h - s.s[j]).abs());
+                let c = s.s[j] * s.z[j];
+                c0 = c0.max(c);
+                cmin = cmin.min(c);
+                sum_z += s.z[j];
+                cnt_z += 1;
+            }
+            let j0 = if k == 0 { nx } else { 0 };
+            for &v in &r[j0..] {
+                dual = dual.max(v.abs());
+            }
+        }
+        let smax = 100.0;
+        let sd = ((sum_mult + sum_z) / ((cnt_mult + cnt_z).max(1) as f64)).max(smax) / smax;
+        let sc = (sum_z / (cnt_z.max(1) as f64)).max(smax) / smax;
+        Errors {
+            dual,
+            primal,
+            c0,
+            cmin,
+            sd,
+            sc,
+        }
+    }
+
+    /// Build the barrier-condensed stage QPs.
+    fn condense(&mut self, mu: f64) {
+        for s in self.st.iter_mut() {
+            let n = s.n;
+            s.hq.copy_from_slice(&s.der.hess);
+            s.q.copy_from_slice(&s.der.grad);
+            s.row_sig.iter_mut().for_each(|v| *v = 0.0);
+            s.row_eta.iter_mut().for_each(|v| *v = 0.0);
+            for j in 0..s.z.len() {
+                let i = s.side_row[j];
+                let (sj, zj) = (s.s[j], s.z[j]);
+                let h = s.side_sign[j] * (s.der.val.g[i] - s.side_bound[j]);
+                let sig = zj / sj;
+                s.row_sig[i] += sig;
+                s.row_eta[i] += s.side_sign[j] * (-mu / sj + sig * (h - sj));
+            }
+            let gj = &s.der.gjac;
+            for i in 0..s.ng {
+                let (sig, eta) = (s.row_sig[i], s.row_eta[i]);
+                if sig == 0.0 && eta == 0.0 {
+                    continue;
+                }
+                let cols = &s.row_cols[s.row_ptr[i]..s.row_ptr[i + 1]];
+                for &a in cols {
+                    let ja = gj[i * n + a];
+                    if ja == 0.0 {
+                        continue;
+                    }
+                    s.q[a] += ja * eta;
+                    let sja = sig * ja;
+                    for &b in cols {
+                        s.hq[a * n + b] += sja * gj[i * n + b];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Backward Riccati factorization with primal regularization `delta`.
+    /// Returns false if a reduced input Hessian is not positive definite.
+    ///
+    /// Per stage: `Rbar = R + BᵀPB = L·Lᵀ`, `Y = L⁻¹·(S + BᵀPA)` (kept in
+    /// `sbar`), `P_k = Q + AᵀPA − YᵀY`.
+    fn factor(&mut self, delta: f64) -> bool {
+        let nn = self.nn;
+        for k in (0..=nn).rev() {
+            let (head, tail) = self.st.split_at_mut(k + 1);
+            let s = &mut head[k];
+            let (nx, nu, n) = (s.nx, s.nu, s.n);
+            // H = condensed stage Hessian + δI (+ FᵀPF) in scratch_c (n × n)
+            let h = &mut self.scratch_c[..n * n];
+            h.copy_from_slice(&s.hq);
+            for i in 0..n {
+                h[i * n + i] += delta;
+            }
+            if k < nn {
+                let nx1 = s.nx1;
+                let p1 = &tail[0].pm[..nx1 * nx1];
+                let fj = &s.der.fjac[..nx1 * n];
+                let pf = &mut self.scratch_b[..nx1 * n];
+                pf.iter_mut().for_each(|v| *v = 0.0);
+                for i in 0..nx1 {
+                    let dst = &mut pf[i * n..(i + 1) * n];
+                    for l in 0..nx1 {
+                        let pil = p1[i * nx1 + l];
+                        if pil != 0.0 {
+                            axpy(pil, &fj[l * n..(l + 1) * n], dst);
+                        }
+                    }
+                }
+                for l in 0..nx1 {
+                    let prow = &pf[l * n..(l + 1) * n];
+                    for i in 0..n {
+                        let f = fj[l * n + i];
+                        if f != 0.0 {
+                            axpy(f, prow, &mut h[i * n..(i + 1) * n]);
+                        }
+                    }
+                }
+            }
+            let rbar = &mut s.rl[..nu * nu];
+            let y = &mut s.sbar[..nu * nx];
+            for i in 0..nu {
+                rbar[i * nu..(i + 1) * nu].copy_from_slice(&h[(nx + i) * n + nx..(nx + i + 1) * n]);
+                y[i * nx..(i + 1) * nx].copy_from_slice(&h[(nx + i) * n..(nx + i) * n + nx]);
+            }
+            if nu > 0 && !cholesky(rbar, nu) {
+                return false;
+            }
+            // Y = L⁻¹·Sbar, row-oriented forward substitution
+            for i in 0..nu {
+                let d = rbar[i * nu + i];
+                for l in 0..i {
+                    let c = rbar[i * nu + l];
+                    if c != 0.0 {
+                        let (a, b) = y.split_at_mut(i * nx);
+                        axpy(-c, &a[l * nx..(l + 1) * nx], &mut b[..nx]);
+                    }
+                }
+                for v in &mut y[i * nx..(i + 1) * nx] {
+                    *v /= d;
+                }
+            }
+            if k > 0 {
+                let pm = &mut s.pm[..nx * nx];
+                for i in 0..nx {
+                    pm[i * nx..(i + 1) * nx].copy_from_slice(&h[i * n..i * n + nx]);
+                }
+                for l in 0..nu {
+                    let yl = &y[l * nx..(l + 1) * nx];
+                    for i in 0..nx {
+                        let a = yl[i];
+                        if a != 0.0 {
+                            axpy(-a, yl, &mut pm[i * nx..(i + 1) * nx]);
+                        }
+                    }
+                }
+                if !all_finite(pm) {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    /// Right-hand-side backward pass and forward pass: fills `dw`, `lam_plus`.
+    fn solve_rhs(&mut self) {
+        let nn = self.nn;
+        for k in (0..=nn).rev() {
+            let (head, tail) = self.st.split_at_mut(k + 1);
+            let s = &mut head[k];
+            let (nx, nu, n) = (s.nx, s.nu, s.n);
+            let qbar = &mut self.scratch_v[..n];
+            qbar.copy_from_slice(&s.q);
+            if k < nn {
+                let nx1 = s.nx1;
+                let nxt = &tail[0];
+                let f = &s.der.val.f;
+                let tmp = &mut self.scratch_v2[..nx1];
+                for i in 0..nx1 {
+                    let mut v = nxt.pv[i];
+                    for l in 0..nx1 {
+                        v += nxt.pm[i * nx1 + l] * (f[l] - nxt.w[l]);
+                    }
+                    tmp[i] = v;
+                }
+                let fj = &s.der.fjac;
+                for l in 0..nx1 {
+                    axpy(tmp[l], &fj[l * n..(l + 1) * n], qbar);
+                }
+            }
+            // kv = L⁻¹·rbar (the forward pass finishes du = −L⁻ᵀ(Y·dx + kv))
+            s.kv[..nu].copy_from_slice(&qbar[nx..n]);
+            if nu > 0 {
+                forward_subst(&s.rl, nu, &mut s.kv);
+            }
+            if k > 0 {
+                s.pv[..nx].copy_from_slice(&qbar[..nx]);
+                for l in 0..nu {
+                    axpy(-s.kv[l], &s.sbar[l * nx..(l + 1) * nx], &mut s.pv[..nx]);
+                }
+            }
+        }
+        let nx0 = self.st[0].nx;
+        self.st[0].dw[..nx0].iter_mut().for_each(|v| *v = 0.0);
+        for k in 0..=nn {
+            let (head, tail) = self.st.split_at_mut(k + 1);
+            let s = &mut head[k];
+            let (nx, nu, n) = (s.nx, s.nu, s.n);
+            {
+                let (dx, du) = s.dw.split_at_mut(nx);
+                for i in 0..nu {
+                    let mut v = s.kv[i];
+                    for (yv, xv) in s.sbar[i * nx..(i + 1) * nx].iter().zip(dx.iter()) {
+                        v += yv * xv;
+                    }
+                    du[i] = -v;
+                }
+                if nu > 0 {
+                    back_subst(&s.rl, nu, du);
+                }
+            }
+            if k < nn {
+                let nxt = &mut tail[0];
+                let nx1 = s.nx1;
+                for i in 0..nx1 {
+                    let mut v = s.der.val.f[i] - nxt.w[i];
+                    for (fv, dv) in s.der.fjac[i * n..(i + 1) * n].iter().zip(&s.dw) {
+                        v += fv * dv;
+                    }
+                    nxt.dw[i] = v;
+                }
+                for i in 0..nx1 {
+                    let mut v = nxt.pv[i];
+                    for (pv, dv) in nxt.pm[i * nx1..(i + 1) * nx1].iter().zip(&nxt.dw[..nx1]) {
+                        v += pv * dv;
+                    }
+                    nxt.lam_plus[i] = v;
+                }
+            }
+        }
+    }
+
+    /// Slack and multiplier steps from the primal step.
+    fn slack_steps(&mut self, mu: f64) {
+        for s in self.st.iter_mut() {
+            let n = s.n;
+            for j in 0..s.z.len() {
+                let i = s.side_row[j];
+                let mut jd = 0.0;
+                for p in s.row_ptr[i]..s.row_ptr[i + 1] {
+                    let c = s.row_cols[p];
+                    jd += s.der.gjac[i * n + c] * s.dw[c];
+                }
+                let sg = s.side_sign[j];
+                let h = sg * (s.der.val.g[i] - s.side_bound[j]);
+                let ds = sg * jd + (h - s.s[j]);
+                s.ds[j] = ds;
+                s.dz[j] = mu / s.s[j] - s.z[j] - (s.z[j] / s.s[j]) * ds;
+            }
+        }
+    }
+
+    fn max_steps(&self, tau: f64) -> (f64, f64) {
+        let mut ap = 1.0f64;
+        let mut az = 1.0f64;
+        for s in &self.st {
+            for j in 0..s.z.len() {
+                if s.ds[j] < 0.0 {
+                    ap = ap.min(-tau * s.s[j] / s.ds[j]);
+                }
+                if s.dz[j] < 0.0 {
+                    az = az.min(-tau * s.z[j] / s.dz[j]);
+                }
+            }
+        }
+        (ap, az)
+    }
+
+    fn set_trial<P: OcpProblem>(&mut self, prob: &P, alpha: f64) -> bool {
+        let sc = self.obj_scale;
+        for (k, s) in self.st.iter_mut().enumerate() {
+            for j in 0..s.n {
+                s.wt[j] = s.w[j] + alpha * s.dw[j];
+            }
+            for j in 0..s.z.len() {
+                s.st[j] = s.s[j] + alpha * s.ds[j];
+            }
+            if prob.eval_values(k, &s.wt, &mut s.valt).is_err() {
+                return false;
+            }
+            s.valt.cost *= sc;
+            if !s.valt.cost.is_finite() || !all_finite(&s.valt.f) || !all_finite(&s.valt.g) {
+                return false;
+            }
+        }
+        true
+    }
+
+    fn accept_trial(&mut self, alpha: f64, alpha_z: f64, mu: f64) {
+        let kappa_sigma = 1e10;
+        for (k, s) in self.st.iter_mut().enumerate() {
+            std::mem::swap(&mut s.w, &mut s.wt);
+            std::mem::swap(&mut s.s, &mut s.st);
+            if k >= 1 {
+                for i in 0..s.nx {
+                    s.lam[i] += alpha * (s.lam_plus[i] - s.lam[i]);
+                }
+            }
+            for j in 0..s.z.len() {
+                let z = s.z[j] + alpha_z * s.dz[j];
+                let sj = s.s[j];
+                s.z[j] = z.clamp(mu / (kappa_sigma * sj), kappa_sigma * mu / sj);
+            }
+        }
+    }
+
+    /// Solve from `start` (`start.w` should hold every stage's variables;
+    /// missing stages start at zero; the state part of stage 0 is replaced
+    /// by the problem's initial state).
+    pub fn solve<P: OcpProblem>(
+        &mut self,
+        prob: &P,
+        opts: &Options,
+        start: &WarmStart,
+    ) -> SolveResult {
+        let t0 = Instant::now();
+        let nn = self.nn;
+        let trace = std::env::var_os("ECODRIVE_TRACE").is_some();
+        let warm = start.z_lo.is_some() && start.z_hi.is_some();
+        let mut mu = start.mu.unwrap_or(if warm { 1e-3 } else { opts.mu_init });
+        for k in 0..=nn {
+            let s = &mut self.st[k];
+            match start.w.get(k) {
+                Some(w) if w.len() == s.n => s.w.copy_from_slice(w),
+                _ => s.w.iter_mut().for_each(|v| *v = 0.0),
+            }
+            match start.lam.as_ref().and_then(|l| l.get(k)) {
+                Some(l) if l.len() == s.nx && k >= 1 => s.lam.copy_from_slice(l),
+                _ => s.lam.iter_mut().for_each(|v| *v = 0.0),
+            }
+            prob.bounds(k, &mut s.lo, &mut s.hi);
+            s.side_row.clear();
+            s.side_sign.clear();
+            s.side_bound.clear();
+            for i in 0..s.ng {
+                if s.lo[i].is_finite() {
+                    s.side_row.push(i);
+                    s.side_sign.push(1.0);
+                    s.side_bound.push(s.lo[i]);
+                }
+                if s.hi[i].is_finite() {
+                    s.side_row.push(i);
+                    s.side_sign.push(-1.0);
+                    s.side_bound.push(s.hi[i]);
+                }
+            }
+            let m = s.side_row.len();
+            for v in [&mut s.s, &mut s.z, &mut s.st, &mut s.ds, &mut s.dz] {
+                v.clear();
+                v.resize(m, 0.0);
+            }
+        }
+        let nx0 = self.st[0].nx;
+        {
+            let s0 = &mut self.st[0];
+            prob.initial_state(&mut s0.w[..nx0]);
+        }
+        // gradient-based objective scaling (as IPOPT): max |∇f| ≤ 100
+        self.obj_scale = 1.0;
+        let mut gmax = 0.0f64;
+        for k in 0..=nn {
+            let s = &mut self.st[k];
+            self.lam_tmp.iter_mut().for_each(|v| *v = 0.0);
+            s.nu_g.iter_mut().for_each(|v| *v = 0.0);
+            if prob
+                .eval_derivs(k, &s.w, &self.lam_tmp[..s.nx1], &s.nu_g, &mut s.der)
+                .is_err()
+            {
+                return self.finish(prob, Status::NumericalFailure, 0, mu, t0, false);
+            }
+            let j0 = if k == 0 { nx0 } else { 0 };
+            for &g in &s.der.grad[j0..] {
+                gmax = gmax.max(g.abs());
+            }
+        }
+        if gmax.is_finite() && gmax > 100.0 {
+            self.obj_scale = 100.0 / gmax;
+        }
+        let sc = self.obj_scale;
+        let push0 = if warm {
+            opts.bound_push.min(1e-3)
+        } else {
+            opts.bound_push
+        };
+        for k in 0..=nn {
+            let s = &mut self.st[k];
+            s.lam.iter_mut().for_each(|v| *v *= sc);
+            for j in 0..s.side_row.len() {
+                let i = s.side_row[j];
+                let range = s.hi[i] - s.lo[i];
+                let push = if range.is_finite() {
+                    push0.min(0.5 * range).max(1e-10)
+                } else {
+                    push0
+                };
+                let h = s.side_sign[j] * (s.der.val.g[i] - s.side_bound[j]);
+                s.s[j] = h.max(push);
+                let given = if s.side_sign[j] > 0.0 {
+                    start
+                        .z_lo
+                        .as_ref()
+                        .and_then(|z| z.get(k))
+                        .and_then(|z| z.get(i))
+                        .copied()
+                } else {
+                    start
+                        .z_hi
+                        .as_ref()
+                        .and_then(|z| z.get(k))
+                        .and_then(|z| z.get(i))
+                        .copied()
+                };
+                s.z[j] = match given {
+                    Some(z) if warm && z.is_finite() => (z * sc).max(1e-2 * mu / s.s[j]).max(1e-14),
+                    _ => mu / s.s[j],
+                };
+            }
+        }
+        let mut filter = Filter {
+            entries: Vec::new(),
+        };
+        let mut delta_last = 0.0f64;
+        let mut acceptable_count = 0usize;
+        let mut best_viol = f64::INFINITY;
+        let mut stall = 0usize;
+        let mut ls_fail = 0usize;
+        let mut iter = 0usize;
+        let mut theta_max = f64::INFINITY;
+        let mut theta_min = 0.0;
+        let status;
+        loop {
+            if !self.eval_all_derivs(prob) {
+                status = Status::NumericalFailure;
+                break;
+            }
+            let e = self.errors();
+            let (theta, cost_now, lnsum_now, viol) = self.theta_phi(false);
+            if iter == 0 {
+                theta_max = 1e4 * theta.max(1.0);
+                theta_min = 1e-4 * theta.max(1.0);
+            }
+            if viol < best_viol * 0.99 {
+                stall = 0;
+            } else {
+                stall += 1;
+            }
+            if viol <= best_viol {
+                best_viol = viol;
+                for s in self.st.iter_mut() {
+                    s.best_w.copy_from_slice(&s.w);
+                }
+            }
+            let e0 = (e.dual / e.sd).max(e.primal).max(e.c0 / e.sc);
+            if trace {
+                eprintln!(
+                    "TRACE it {iter} mu {mu:.1e} sc {sc:.1e} obj {:.6e} theta {theta:.2e} dual {:.2e} primal {:.2e} c0 {:.2e} viol {viol:.2e}",
+                    cost_now / sc,
+                    e.dual,
+                    e.primal,
+                    e.c0
+                );
+            }
+            if e0 <= opts.tol && e.primal <= opts.constr_viol_tol.max(opts.tol) {
+                status = Status::Optimal;
+                break;
+            }
+            if e0 <= opts.acceptable_tol {
+                acceptable_count += 1;
+                if acceptable_count >= opts.acceptable_iter {
+                    status = Status::Acceptable;
+                    break;
+                }
+            } else {
+                acceptable_count = 0;
+            }
+            if iter >= opts.max_iter || t0.elapsed().as_secs_f64() > opts.max_time_s {
+                status = if e0 <= opts.acceptable_tol {
+                    Status::Acceptable
+                } else if best_viol > 1e-6 {
+                    Status::Infeasible
+                } else if iter >= opts.max_iter {
+                    Status::MaxIterations
+                } else {
+                    Status::MaxTime
+                };
+                break;
+            }
+            if stall > 50 && viol > 1e-4 && iter > 100 {
+                status = Status::Infeasible;
+                break;
+            }
+            // monotone barrier update (Fiacco–McCormick), possibly several
+            // decreases in one iteration
+            let mut changed = false;
+            for _ in 0..8 {
+                let cmu = if e.cmin.is_finite() {
+                    (e.c0 - mu).max(mu - e.cmin)
+                } else {
+                    0.0
+                };
+                let emu = (e.dual / e.sd).max(e.primal).max(cmu / e.sc);
+                if emu > 10.0 * mu || mu <= opts.mu_min {
+                    break;
+                }
+                let new_mu = (opts.tol / 10.0)
+                    .max(opts.mu_min)
+                    .max((0.2 * mu).min(mu.powf(1.5)));
+                if new_mu >= mu {
+                    break;
+                }
+                mu = new_mu;
+                changed = true;
+            }
+            if changed {
+                filter.entries.clear();
+            }
+            // Newton step with inertia correction
+            self.condense(mu);
+            let mut delta = 0.0;
+            let mut factored = self.factor(0.0);
+            if !factored {
+                delta = if delta_last == 0.0 {
+                    1e-4
+                } else {
+                    (delta_last / 3.0).max(1e-20)
+                };
+                loop {
+                    factored = self.factor(delta);
+                    if factored || delta > 1e40 {
+                        break;
+                    }
+                    delta *= if delta_last == 0.0 { 100.0 } else { 8.0 };
+                }
+                delta_last = delta;
+            }
+            if !factored {
+                status = Status::NumericalFailure;
+                break;
+            }
+            self.solve_rhs();
+            self.slack_steps(mu);
+            let tau = (1.0 - mu).max(0.99);
+            let (amax, az) = self.max_steps(tau);
+            let mut gphi = 0.0;
+            for s in &self.st {
+                for (g, d) in s.der.grad.iter().zip(&s.dw) {
+                    gphi += g * d;
+                }
+                for j in 0..s.z.len() {
+                    gphi -= mu * s.ds[j] / s.s[j];
+                }
+            }
+            let phi_now = cost_now - mu * lnsum_now;
+            let mut alpha = amax;
+            let mut accepted = false;
+            let mut best_alpha = None;
+            let mut best_theta = f64::INFINITY;
+            for _ in 0..30 {
+                if self.set_trial(prob, alpha) {
+                    let (tt, ct, lt, _) = self.theta_phi(true);
+                    let pt = ct - mu * lt;
+                    if tt < best_theta {
+                        best_theta = tt;
+                        best_alpha = Some(alpha);
+                    }
+                    if tt <= theta_max {
+                        let switching = gphi < 0.0
+                            && alpha * (-gphi).powf(2.3) > theta.powf(1.1)
+                            && theta <= theta_min;
+                        if switching {
+                            if pt - 10.0 * f64::EPSILON * phi_now.abs()
+                                <= phi_now + 1e-4 * alpha * gphi
+                            {
+                                accepted = true;
+                            }
+                        } else if (tt <= (1.0 - 1e-5) * theta || pt <= phi_now - 1e-8 * theta)
+                            && filter.acceptable(tt, pt)
+                        {
+                            accepted = true;
+                            filter.add((1.0 - 1e-5) * theta, phi_now - 1e-8 * theta);
+                        }
+                        if !accepted
+                            && theta < 1e-12
+                            && (pt - phi_now).abs() <= 1e-13 * phi_now.abs().max(1.0)
+                        {
+                            accepted = true;
+                        }
+                    }
+                }
+                if accepted {
+                    break;
+                }
+                alpha *= 0.5;
+                if alpha < 1e-12 {
+                    break;
+                }
+            }
+            if !accepted {
+                ls_fail += 1;
+                if ls_fail > 5 {
+                    status = if best_viol > 1e-6 {
+                        Status::Infeasible
+                    } else {
+                        Status::NumericalFailure
+                    };
+                    break;
+                }
+                match best_alpha {
+                    Some(a) => {
+                        self.set_trial(prob, a);
+                        alpha = a;
+                        filter.entries.clear();
+                    }
+                    None => {
+                        status = Status::NumericalFailure;
+                        break;
+                    }
+                }
+            } else {
+                ls_fail = 0;
+            }
+            if trace {
+                eprintln!(
+                    "TRACE   alpha {alpha:.2e} amax {amax:.2e} az {az:.2e} delta {delta:.1e}"
+                );
+            }
+            self.accept_trial(alpha, az, mu);
+            iter += 1;
+        }
+        let use_best = status == Status::Infeasible;
+        self.finish(prob, status, iter, mu, t0, use_best)
+    }
+
+    fn finish<P: OcpProblem>(
+        &mut self,
+        prob: &P,
+        status: Status,
+        iter: usize,
+        mu: f64,
+        t0: Instant,
+        use_best: bool,
+    ) -> SolveResult {
+        let e = self.errors();
+        let inv = 1.0 / self.obj_scale;
+        let mut objective = 0.0;
+        let mut w = Vec::with_capacity(self.nn + 1);
+        let mut lam = Vec::with_capacity(self.nn + 1);
+        let mut z_lo = Vec::with_capacity(self.nn + 1);
+        let mut z_hi = Vec::with_capacity(self.nn + 1);
+        for (k, s) in self.st.iter_mut().enumerate() {
+            let wk = if use_best {
+                s.best_w.clone()
+            } else {
+                s.w.clone()
+            };
+            objective += match prob.eval_values(k, &wk, &mut s.valt) {
+                Ok(()) => s.valt.cost,
+                Err(_) => f64::NAN,
+            };
+            w.push(wk);
+            lam.push(s.lam.iter().map(|v| v * inv).collect());
+            let mut zl = vec![0.0; s.ng];
+            let mut zu = vec![0.0; s.ng];
+            for j in 0..s.z.len() {
+                if s.side_sign[j] > 0.0 {
+                    zl[s.side_row[j]] = s.z[j] * inv;
+                } else {
+                    zu[s.side_row[j]] = s.z[j] * inv;
+                }
+            }
+            z_lo.push(zl);
+            z_hi.push(zu);
+        }
+        SolveResult {
+            status,
+            iterations: iter,
+            objective,
+            primal_inf: e.primal,
+            dual_inf: e.dual * inv,
+            compl: e.c0 * inv,
+            mu,
+            w,
+            lam,
+            z_lo,
+            z_hi,
+            solve_time_s: t0.elapsed().as_secs_f64(),
+        }
+    }
+}
+
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
