@@ -1,7 +1,7 @@
 //! `ecodrive scenario …`: list, show, check, plot and import traffic
 //! scenarios.
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use ecodrive::scenario::{self, sumo, AuditLimits, Scenario};
 use std::io::Write;
@@ -64,9 +64,10 @@ pub enum ScenarioCommand {
         /// Traffic-light log (SaveTLSSwitchStates / SaveTLSStates output).
         #[arg(long)]
         tls: PathBuf,
-        /// Vehicle id.
-        #[arg(long)]
-        vehicle: String,
+        /// SUMO vehicle id. (`--vehicle` is the global vehicle-preset
+        /// option of ecodrive, hence `--vehicle-id`.)
+        #[arg(long, visible_alias = "id", value_name = "ID")]
+        vehicle_id: String,
         /// Output scenario file (.json or .json.gz); default: stdout.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -125,8 +126,8 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             }
             writeln!(
                 out,
-                "{:<22} {:>10} {:>11} {:>8} {:>6} {:>9}  {}",
-                "name", "duration_s", "distance_m", "signals", "stops", "mean_m/s", "description"
+                "{:<22} {:>10} {:>11} {:>8} {:>6} {:>9}  description",
+                "name", "duration_s", "distance_m", "signals", "stops", "mean_m/s"
             )?;
             for r in &rows {
                 match r {
@@ -224,11 +225,14 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             }
             out.flush()?;
             if !rep.passed {
-                bail!(
-                    "scenario {} fails the realism audit: {}",
+                // Exit code 1 = audit failed, whatever main() does with
+                // errors (load and validation errors are returned as errors).
+                eprintln!(
+                    "error: scenario {} fails the realism audit: {}",
                     sc.name,
                     rep.failures.join("; ")
                 );
+                std::process::exit(1);
             }
             Ok(())
         }
@@ -245,7 +249,7 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             net,
             fcd,
             tls,
-            vehicle,
+            vehicle_id: vehicle,
             out: dest,
             name,
             length,

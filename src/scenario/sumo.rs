@@ -67,6 +67,17 @@ impl Default for ImportOptions {
     }
 }
 
+/// A `<connection>` as read: from, fromLane, to, toLane, via, tl, linkIndex.
+type Conn = (
+    String,
+    String,
+    String,
+    String,
+    Option<String>,
+    Option<String>,
+    Option<String>,
+);
+
 /// A lane of the network.
 #[derive(Debug, Clone)]
 struct Lane {
@@ -144,7 +155,10 @@ fn walk(
             ScenarioError::Syntax {
                 file: file.clone(),
                 location: format!("byte {}", reader.buffer_position()),
-                message: if msg.contains("end of file") || msg.contains("EOF") {
+                message: if msg.contains("end of input")
+                    || msg.contains("end of file")
+                    || msg.contains("EOF")
+                {
                     format!("truncated XML: {msg}")
                 } else {
                     msg
@@ -222,12 +236,16 @@ fn num(file: &str, element: &str, field: &str, s: Option<String>) -> Result<f64,
 }
 
 fn grade_pieces(shape: &str, length: f64) -> Vec<(f64, f64)> {
-    let pts: Vec<Vec<f64>> = shape
+    // SUMO writes "x,y,z", but omits z for points at z = 0 ("x,y").
+    let mut pts: Vec<Vec<f64>> = shape
         .split_whitespace()
         .map(|p| p.split(',').filter_map(|c| c.parse().ok()).collect())
         .collect();
-    if pts.len() < 2 || pts.iter().any(|p| p.len() < 3) {
+    if pts.len() < 2 || pts.iter().all(|p| p.len() < 3) || pts.iter().any(|p| p.len() < 2) {
         return vec![(0.0, 0.0)];
+    }
+    for p in &mut pts {
+        p.resize(3, 0.0);
     }
     let segs: Vec<(f64, f64)> = pts
         .windows(2)
@@ -256,15 +274,7 @@ impl Network {
         let mut edge_ix: HashMap<String, usize> = HashMap::new();
         let mut edge_lanes: Vec<Vec<usize>> = Vec::new();
         let mut cur_edge: Option<usize> = None;
-        let mut conns: Vec<(
-            String,
-            String,
-            String,
-            String,
-            Option<String>,
-            Option<String>,
-            Option<String>,
-        )> = Vec::new();
+        let mut conns: Vec<Conn> = Vec::new();
         let mut n_el = 0usize;
         walk(
             path,
@@ -463,7 +473,7 @@ fn read_fcd(path: &Path, vehicle: &str) -> Result<Fcd, ScenarioError> {
                 b"vehicle" => {
                     let mut id_match = false;
                     let (mut lane, mut pos, mut speed) = (None, None, None);
-                    for a in e.attributes().flatten() {
+                    for a in e.attributes().with_checks(false).flatten() {
                         match a.key.as_ref() {
                             b"id" => {
                                 if a.value.as_ref() == target {
@@ -631,7 +641,7 @@ pub fn import(
     let dt = recs[1].time - recs[0].time;
     for w in recs.windows(2) {
         let step = w[1].time - w[0].time;
-        if !(step > 0.0) || (step - dt).abs() > 1e-6 * dt.max(1.0) + 1e-6 {
+        if step.is_nan() || step <= 0.0 || (step - dt).abs() > 1e-6 * dt.max(1.0) + 1e-6 {
             return Err(ScenarioError::Inconsistent {
                 file: fcd_file,
                 message: format!(
@@ -801,7 +811,6 @@ pub fn import(
             },
         })
         .collect();
-    let mut grade_pairs = grade_pairs;
     grade_pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let sc = Scenario {
         name: opts
