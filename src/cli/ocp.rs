@@ -28,6 +28,10 @@ pub enum OcpCommand {
         /// Wall-time budget, s.
         #[arg(long, default_value_t = 10.0)]
         max_time: f64,
+        /// Solve without `T_f·T_r ≥ 0` (relaxed) and report how much the
+        /// relaxed plan violates it.
+        #[arg(long)]
+        relaxed: bool,
     },
     /// Benchmark: an MPC sequence of updates on a shifting stop-and-go lead
     /// prediction (warm-started from the shifted previous solution), plus
@@ -57,11 +61,15 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
             instance,
             out,
             max_time,
+            relaxed,
         } => {
             let text = std::fs::read_to_string(&instance)
                 .with_context(|| format!("reading {}", instance.display()))?;
-            let inst = OcpInstance::from_json(&text)
+            let mut inst = OcpInstance::from_json(&text)
                 .with_context(|| format!("in {}", instance.display()))?;
+            if relaxed {
+                inst.options.same_sign_torques = false;
+            }
             let opts = SolveOptions {
                 max_time_s: max_time,
                 ..Default::default()
@@ -73,6 +81,16 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                     std::fs::write(&p, doc).with_context(|| format!("writing {}", p.display()))?
                 }
                 None => println!("{doc}"),
+            }
+            if relaxed {
+                let worst = res
+                    .traj
+                    .u
+                    .iter()
+                    .map(|u| -(u[0] * u[1]))
+                    .fold(0.0f64, f64::max);
+                let stages = res.traj.u.iter().filter(|u| u[0] * u[1] < -1e-6).count();
+                eprintln!("relaxed plan: same-sign violated on {stages} stages, worst T_f·T_r = {:.3e} N²m²", -worst);
             }
             eprintln!(
                 "{}: status {} objective {:.6} iterations {} ({} phases) time {:.2} ms max violation {:.2e}",

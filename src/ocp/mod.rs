@@ -11,6 +11,6 @@ pub mod solve;
 
 pub use instance::{OcpInstance, Trajectory};
 pub use solve::{
-    shift, solve_instance, solve_instance_with, OcpResult, OcpSolution, OcpWorkspace, PrimalDual,
-    SolveOptions,
+    shift, shift_for, solve_instance, solve_instance_with, OcpResult, OcpSolution, OcpWorkspace,
+    PrimalDual, SolveOptions,
 };

@@ -41,6 +41,9 @@ pub struct SolveOptions {
     pub ipm: Options,
     /// Maximum refinement rounds of the same-sign pattern.
     pub refine_rounds: usize,
+    /// Refinement rounds when warm-started (MPC): the next update continues
+    /// the search from the carried-over pattern.
+    pub warm_refine_rounds: usize,
     /// Single-stage flips tried per round when the joint flip fails.
     pub max_single_flips: usize,
     /// Overall wall-time budget, s.
@@ -52,7 +55,8 @@ impl Default for SolveOptions {
         Self {
             ipm: Options::default(),
             refine_rounds: 4,
-            max_single_flips: 3,
+            warm_refine_rounds: 1,
+            max_single_flips: 2,
             max_time_s: 10.0,
         }
     }
@@ -427,7 +431,12 @@ pub fn solve_instance_with(
         }
     };
     if inst.options.same_sign_torques {
-        for _ in 0..opts.refine_rounds {
+        let rounds = if warm.is_some() {
+            opts.warm_refine_rounds
+        } else {
+            opts.refine_rounds
+        };
+        for _ in 0..rounds {
             if t0.elapsed().as_secs_f64() > opts.max_time_s {
                 break;
             }
