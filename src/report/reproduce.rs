@@ -160,7 +160,8 @@ pub fn distribution_figure(outcomes: &[RunOutcome], path: &Path) -> Result<(), P
         .label_style(("sans-serif", 13))
         .draw()
         .map_err(|e| err(&e))?;
-    let series: [(&str, RGBColor, f64, fn(&RunOutcome) -> f64); 3] = [
+    type Metric = fn(&RunOutcome) -> f64;
+    let series: [(&str, RGBColor, f64, Metric); 3] = [
         ("R_SOC", RGBColor(200, 60, 20), 0.05, |o| {
             o.summary.r_soc_pct
         }),
