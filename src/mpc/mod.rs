@@ -90,6 +90,11 @@ pub struct UpdateRecord {
 pub struct MpcOptions {
     /// OCP solve options (per candidate).
     pub solve: SolveOptions,
+    /// Iteration budget of the candidates solved after the first one
+    /// (SPEC §11.3: a losing candidate must not cost seconds). The first
+    /// candidate — the window chosen at the previous update, when it is
+    /// still a candidate — gets the full budget of `solve`.
+    pub secondary_max_iter: usize,
     /// Test hook: updates (by index) whose solve is treated as failed.
     pub inject_failures: Vec<usize>,
 }
@@ -101,6 +106,7 @@ impl Default for MpcOptions {
                 max_time_s: 0.5,
                 ..SolveOptions::default()
             },
+            secondary_max_iter: 60,
             inject_failures: Vec::new(),
         }
     }
@@ -114,6 +120,7 @@ pub struct Mpc<'a> {
     opts: MpcOptions,
     warm: Option<PrimalDual>,
     plan: Option<Plan>,
+    last_choice: Option<String>,
     updates: usize,
     /// The last update's OCP instance of the chosen candidate (for export).
     pub last_instance: Option<OcpInstance>,
@@ -134,6 +141,7 @@ impl<'a> Mpc<'a> {
             opts,
             warm: None,
             plan: None,
+            last_choice: None,
             updates: 0,
             last_instance: None,
         }
@@ -143,6 +151,7 @@ impl<'a> Mpc<'a> {
     pub fn reset(&mut self) {
         self.warm = None;
         self.plan = None;
+        self.last_choice = None;
     }
 
     /// The OCP instances of all candidates at an update (for export/tests).
@@ -223,9 +232,20 @@ impl<'a> Mpc<'a> {
         let mut least_bad: Option<(f64, String, crate::ocp::solve::OcpResult, OcpInstance)> = None;
         let (mut iterations, mut n_cand) = (0, 0);
         let mut last_status = String::from("no_candidate");
-        for (label, inst) in self.instances(sc, t_s, x, pred) {
+        let mut cands = self.instances(sc, t_s, x, pred);
+        // The previous choice first: it is the likeliest winner and the
+        // warm start fits it best.
+        if let Some(prev) = &self.last_choice {
+            if let Some(i) = cands.iter().position(|(l, _)| l == prev) {
+                cands.swap(0, i);
+            }
+        }
+        let mut secondary = self.opts.solve.clone();
+        secondary.ipm.max_iter = secondary.ipm.max_iter.min(self.opts.secondary_max_iter);
+        for (i, (label, inst)) in cands.into_iter().enumerate() {
             n_cand += 1;
-            let res = solve_instance(&inst, &self.opts.solve, warm.as_ref());
+            let opts = if i == 0 { &self.opts.solve } else { &secondary };
+            let res = solve_instance(&inst, opts, warm.as_ref());
             iterations += res.iterations;
             last_status = res.status.as_str().to_string();
             if res.status.is_success() && !inject {
@@ -255,6 +275,7 @@ impl<'a> Mpc<'a> {
                 };
                 self.warm = Some(res.primal_dual.clone());
                 self.last_instance = Some(inst);
+                self.last_choice = Some(label.clone());
                 (plan, res.status.as_str().to_string(), label, obj, false)
             }
             None => {
