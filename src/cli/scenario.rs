@@ -98,6 +98,19 @@ fn load(name: &str) -> Result<Scenario> {
 
 /// Run `ecodrive scenario …`.
 pub fn run(args: ScenarioArgs) -> Result<()> {
+    match run_inner(args) {
+        // `ecodrive scenario list | head` closes the pipe early: not an error.
+        Err(e)
+            if e.downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe) =>
+        {
+            Ok(())
+        }
+        r => r,
+    }
+}
+
+fn run_inner(args: ScenarioArgs) -> Result<()> {
     let mut out = std::io::stdout().lock();
     match args.command {
         ScenarioCommand::List { json } => {
