@@ -1,5 +1,5 @@
 //! Structural validation of a [`Scenario`]: everything a consumer relies on
-//! without checking again. The realism audit ([`super::audit`]) is separate:
+//! without checking again. The realism audit ([`super::audit()`]) is separate:
 //! a scenario can be valid and still fail the audit.
 //!
 //! Rules (each violation names the element and the field):
