@@ -455,4 +455,23 @@ fn network_without_internal_lanes_and_skipped_lane() {
         sc.grade_at(150.0)
     );
     assert_eq!(sc.grade_at(50.0), 0.0);
+
+    // a <stopOffset> moves the stop line upstream (not for an excepted class)
+    let lane_a = r#"<lane id="A_0" index="0" speed="15.00" length="100.00" shape="0,0 100,0"/>"#;
+    assert!(net.contains(lane_a));
+    for (inner, stop) in [
+        (r#"<stopOffset value="2.5"/>"#, 97.5),
+        (r#"<stopOffset value="2.5" vClasses="bicycle"/>"#, 100.0),
+        (r#"<stopOffset value="2.5" exceptions="passenger"/>"#, 100.0),
+    ] {
+        let with = net.replace(lane_a, &lane_a.replace("/>", &format!(">{inner}</lane>")));
+        let n2 = write(dir.path(), "y.net.xml", &with);
+        let sc2 = sumo::import(&n2, &f, &l, "v", &opts()).unwrap();
+        assert!(
+            (sc2.signals[0].stop_line_m - stop).abs() < 1e-9,
+            "{inner}: {}",
+            sc2.signals[0].stop_line_m
+        );
+        assert_eq!(sc2.lead, sc.lead);
+    }
 }

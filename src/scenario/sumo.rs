@@ -20,7 +20,8 @@
 //! The position is the sum of the lengths of the lanes left behind plus
 //! SUMO's `pos` (the front bumper on the current lane); a lane change keeps
 //! the offset. A signal is every connection with a `tl` on that path: its
-//! stop line is the end of the incoming lane, its timeline the log's state
+//! stop line is the end of the incoming lane (minus a `<stopOffset>` that
+//! applies to passenger cars), its timeline the log's state
 //! character at `linkIndex` (`G`/`g`/`o`/`O` green, `y`/`Y` yellow, `r`/`R`/
 //! `u`/`s` red). Time is rebased so the vehicle's first record is t = 0;
 //! the SUMO time of t = 0 is kept in the metadata.
@@ -84,6 +85,8 @@ struct Lane {
     id: String,
     length: f64,
     speed: f64,
+    /// Stop line distance before the lane end (`<stopOffset>`), m.
+    stop_offset: f64,
     /// (position along the lane scaled to `length`, grade rad) pieces.
     grade: Vec<(f64, f64)>,
 }
@@ -235,6 +238,14 @@ fn num(file: &str, element: &str, field: &str, s: Option<String>) -> Result<f64,
     }
 }
 
+/// Whether a `<stopOffset>` applies to passenger cars (SUMO: `vClasses`
+/// lists the classes it applies to, `exceptions` the ones it does not).
+fn stop_offset_applies(e: &BytesStart) -> bool {
+    let has =
+        |k: &[u8]| attr(e, k).map(|v| v.split_whitespace().any(|c| c == "passenger" || c == "all"));
+    has(b"vClasses").unwrap_or(true) && !has(b"exceptions").unwrap_or(false)
+}
+
 fn grade_pieces(shape: &str, length: f64) -> Vec<(f64, f64)> {
     // SUMO writes "x,y,z", but omits z for points at z = 0 ("x,y").
     let mut pts: Vec<Vec<f64>> = shape
@@ -274,15 +285,19 @@ impl Network {
         let mut edge_ix: HashMap<String, usize> = HashMap::new();
         let mut edge_lanes: Vec<Vec<usize>> = Vec::new();
         let mut cur_edge: Option<usize> = None;
+        let mut cur_lane: Option<usize> = None;
+        let mut edge_stop: Vec<f64> = Vec::new();
         let mut conns: Vec<Conn> = Vec::new();
         let mut n_el = 0usize;
         walk(
             path,
             &[b"net"],
-            |e, _| {
+            |e, empty| {
                 n_el += 1;
                 match e.name().as_ref() {
                     b"edge" => {
+                        cur_lane = None;
+                        edge_stop.push(0.0);
                         let id = attr(e, b"id").unwrap_or_default();
                         let ix = edge_lanes.len();
                         edge_ix.insert(id, ix);
@@ -302,9 +317,21 @@ impl Network {
                             id,
                             length,
                             speed,
+                            stop_offset: edge_stop[edge],
                             grade,
                         });
                         edge_lanes[edge].push(ix);
+                        cur_lane = (!empty).then_some(ix);
+                    }
+                    b"stopOffset" => {
+                        let v = num(&file, "<stopOffset>", "value", attr(e, b"value"))?;
+                        if stop_offset_applies(e) {
+                            match (cur_lane, cur_edge) {
+                                (Some(l), _) => net.lanes[l].stop_offset = v,
+                                (None, Some(ed)) => edge_stop[ed] = v,
+                                _ => {}
+                            }
+                        }
                     }
                     b"connection" => {
                         let g = |k: &[u8]| attr(e, k).unwrap_or_default();
@@ -320,6 +347,7 @@ impl Network {
                     }
                     b"junction" | b"tlLogic" | b"roundabout" | b"location" | b"type" => {
                         cur_edge = None;
+                        cur_lane = None;
                     }
                     _ => {}
                 }
@@ -694,7 +722,7 @@ pub fn import(
                 if !arc.lateral {
                     let stop = offset + net.lanes[from].length;
                     if let Some((t, li)) = arc.tl {
-                        crossings.push((t, li, stop));
+                        crossings.push((t, li, stop - net.lanes[from].stop_offset));
                     }
                     offset = stop;
                     let l = &net.lanes[arc.to];
