@@ -59,6 +59,9 @@ fn check_exits_1_when_the_audit_fails() {
         text(&o.stdout)
     );
     assert!(text(&o.stderr).contains("fails the realism audit"));
+    // with a looser limit it passes
+    let o = ecodrive(&["scenario", "check", "us06", "--max-accel", "4"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stdout));
 }
 
 #[test]

@@ -41,6 +41,18 @@ pub enum ScenarioCommand {
         /// Count crossings on yellow as red.
         #[arg(long)]
         yellow_is_red: bool,
+        /// Largest acceleration allowed, m/s².
+        #[arg(long, default_value_t = AuditLimits::default().max_accel_mps2)]
+        max_accel: f64,
+        /// Largest deceleration allowed (positive), m/s².
+        #[arg(long, default_value_t = AuditLimits::default().max_decel_mps2)]
+        max_decel: f64,
+        /// Jerk amplitude that makes a reversal count as chatter, m/s³.
+        #[arg(long, default_value_t = AuditLimits::default().chatter_jerk_mps3)]
+        chatter_jerk: f64,
+        /// Most chatter reversals allowed in any 1 s window.
+        #[arg(long, default_value_t = AuditLimits::default().max_reversals_per_s)]
+        max_reversals: usize,
         /// Print the audit report as JSON.
         #[arg(long)]
         json: bool,
@@ -178,11 +190,19 @@ fn run_inner(args: ScenarioArgs) -> Result<()> {
         ScenarioCommand::Check {
             scenario: name,
             yellow_is_red,
+            max_accel,
+            max_decel,
+            chatter_jerk,
+            max_reversals,
             json,
         } => {
             let sc = load(&name)?;
             let limits = AuditLimits {
                 yellow_is_red,
+                max_accel_mps2: max_accel,
+                max_decel_mps2: max_decel,
+                chatter_jerk_mps3: chatter_jerk,
+                max_reversals_per_s: max_reversals,
                 ..AuditLimits::default()
             };
             let rep = scenario::audit(&sc, &limits);
