@@ -475,3 +475,58 @@ fn network_without_internal_lanes_and_skipped_lane() {
         assert_eq!(sc2.lead, sc.lead);
     }
 }
+
+/// Streaming benchmark: the fixture's FCD padded with 880 background
+/// vehicles per step to ≈ 600 MB; the import must stay fast and not load
+/// the file. Ignored by default (writes 600 MB to a temp dir); run with
+/// `cargo test --release --test scenario_sumo -- --ignored --nocapture`.
+/// Measured on the 2-core dev box: 2.6–3.6 s for 598 MB plain (2.9 s
+/// gzip'd via the CLI), < 5 MB resident memory.
+#[test]
+#[ignore]
+fn large_fcd_streams_in_seconds() {
+    let text = fcd_text();
+    let start = text.find("<fcd-export").unwrap();
+    let body_start = start + text[start..].find('>').unwrap() + 1;
+    let bg: String = (0..880)
+        .map(|i| format!("        <vehicle id=\"bg{i}\" speed=\"12.3456\" pos=\"123.4567\" lane=\"W_J1_0\" acceleration=\"0.1234\"/>\n"))
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("big.fcd.xml");
+    {
+        let mut w = std::io::BufWriter::new(std::fs::File::create(&p).unwrap());
+        w.write_all(text[..body_start].as_bytes()).unwrap();
+        w.write_all(b"\n").unwrap();
+        for chunk in text[body_start..].split("<timestep ").skip(1) {
+            // chunk = `time="…">…</timestep>` or `time="…"/>`
+            let close = chunk.find('>').unwrap();
+            let head = &chunk[..close].trim_end_matches('/');
+            let inner = if chunk[..=close].ends_with("/>") {
+                ""
+            } else {
+                chunk[close + 1..].split("</timestep>").next().unwrap()
+            };
+            write!(w, "    <timestep {head}>\n{bg}{inner}    </timestep>\n").unwrap();
+        }
+        w.write_all(b"</fcd-export>\n").unwrap();
+    }
+    let size = std::fs::metadata(&p).unwrap().len();
+    let t = std::time::Instant::now();
+    let sc = sumo::import(
+        &fx("mini.net.xml"),
+        &p,
+        &fx("mini.tls.xml"),
+        "lead00",
+        &opts(),
+    )
+    .unwrap();
+    let secs = t.elapsed().as_secs_f64();
+    eprintln!(
+        "{:.0} MB FCD imported in {secs:.2} s ({:.0} MB/s)",
+        size as f64 / 1e6,
+        size as f64 / 1e6 / secs
+    );
+    assert_eq!(sc.lead, import("lead00").unwrap().lead);
+    assert!(size > 400_000_000, "{size}");
+    assert!(secs < 20.0, "{secs} s");
+}
