@@ -495,7 +495,7 @@ fn large_fcd_streams_in_seconds() {
     let p = dir.path().join("big.fcd.xml");
     {
         let mut w = std::io::BufWriter::new(std::fs::File::create(&p).unwrap());
-        w.write_all(text[..body_start].as_bytes()).unwrap();
+        w.write_all(&text.as_bytes()[..body_start]).unwrap();
         w.write_all(b"\n").unwrap();
         for chunk in text[body_start..].split("<timestep ").skip(1) {
             // chunk = `time="…">…</timestep>` or `time="…"/>`
