@@ -18,11 +18,12 @@
 //! the planned split (the re-split is an allocation layer beneath it).
 //!
 //! **Safety layer.** Between updates the plant brakes at
-//! `emergency_decel_mps2` when the measured gap falls below `gap_hard_min_m`
-//! or when stopping behind the lead (at its current speed) would need more
-//! deceleration than the controller's bound `|a_min|` — a situation a
-//! feasible plan with a correct prediction never produces. The MPC is then
-//! reset and re-plans at the next step. Every intervention is counted.
+//! `emergency_decel_mps2` when [`safety_triggered`]: braking at the
+//! controller's bound `|a_min|` from now would still bring the gap below
+//! `g_hard` (less a 5 cm tolerance) with the lead at its current speed or
+//! current deceleration — a situation a plan made with a correct prediction
+//! never produces. The MPC is then reset and re-plans at the next step.
+//! Every intervention is counted.
 
 pub mod metrics;
 
@@ -58,7 +59,7 @@ pub struct SimOptions {
     pub split: SplitMode,
     /// Safety layer on.
     pub safety: bool,
-    /// Deceleration of a safety intervention, m/s² (positive).
+    /// Deceleration of a safety intervention, m/s² (positive). Default 6.
     pub emergency_decel_mps2: f64,
     /// Controller options.
     pub mpc: MpcOptions,
@@ -272,29 +273,24 @@ pub fn run(
         // Safety layer.
         let gap = lead_rear - x.d_m;
         let mut safety = false;
-        if opts.safety {
-            let closing = x.v_mps - lead.v;
-            let room = gap - c.gap_hard_min_m;
-            let need = if closing > 0.0 {
-                if room > 0.0 {
-                    closing * closing / (2.0 * room)
-                } else {
-                    f64::INFINITY
-                }
-            } else {
-                0.0
+        if opts.safety
+            && safety_triggered(
+                gap,
+                x.v_mps,
+                lead.v,
+                lead.a,
+                -c.a_min_mps2,
+                c.gap_hard_min_m,
+            )
+        {
+            safety = true;
+            let f = plant.vehicle.params.mass_kg * opts.emergency_decel_mps2
+                - plant.vehicle.road_load_n(x.v_mps, sc.grade_at(x.d_m));
+            u = PlantInput {
+                t_front_nm: 0.0,
+                t_rear_nm: 0.0,
+                brake_n: f.max(0.0),
             };
-            if gap < c.gap_hard_min_m && x.v_mps > 0.0 || need > -c.a_min_mps2 {
-                safety = true;
-                let decel = opts.emergency_decel_mps2.max(need.min(1e3));
-                let f = plant.vehicle.params.mass_kg * decel
-                    - plant.vehicle.road_load_n(x.v_mps, sc.grade_at(x.d_m));
-                u = PlantInput {
-                    t_front_nm: 0.0,
-                    t_rear_nm: 0.0,
-                    brake_n: f.max(0.0),
-                };
-            }
         }
         if safety {
             safety_steps += 1;
@@ -364,7 +360,72 @@ pub fn run(
     }
 }
 
+/// Tolerance of the safety layer below `g_hard`, m: what the plan's
+/// sampling and the plant's integration may legitimately lose.
+pub const SAFETY_TOLERANCE_M: f64 = 0.05;
+
+/// The safety layer's trigger: if the ego brakes from now at the
+/// controller's bound `decel` (m/s², positive) while the lead keeps its
+/// current speed, or keeps braking at its current deceleration until it
+/// stops (lead acceleration is ignored), does the bumper gap fall below
+/// `g_hard − SAFETY_TOLERANCE_M`? A plan made with a correct prediction
+/// never gets there, so the layer acts only when something went wrong.
+pub fn safety_triggered(
+    gap_m: f64,
+    v_ego: f64,
+    v_lead: f64,
+    a_lead: f64,
+    decel: f64,
+    g_hard: f64,
+) -> bool {
+    let floor = g_hard - SAFETY_TOLERANCE_M;
+    if v_ego <= 0.0 {
+        return false;
+    }
+    if gap_m < floor {
+        return true;
+    }
+    let a_l = a_lead.min(0.0);
+    let (mut d_e, mut d_l) = (0.0, 0.0);
+    let (mut ve, mut vl) = (v_ego, v_lead.max(0.0));
+    let h = 0.02;
+    // Until the ego stops (at most v/decel); exact per-step integration.
+    while ve > 0.0 {
+        let ve1 = (ve - decel * h).max(0.0);
+        let vl1 = (vl + a_l * h).max(0.0);
+        d_e += 0.5 * (ve + ve1) * h;
+        d_l += 0.5 * (vl + vl1) * h;
+        (ve, vl) = (ve1, vl1);
+        if gap_m + d_l - d_e < floor {
+            return true;
+        }
+    }
+    false
+}
+
 /// Whether a crossing state counts as a red-light violation.
 pub fn is_red(state: &str) -> bool {
     state == SignalState::Red.as_str()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::safety_triggered;
+
+    #[test]
+    fn safety_rule_cases() {
+        // Queued close behind a lead that pulls away: no intervention.
+        assert!(!safety_triggered(0.503, 1.094, 0.863, 1.9, 3.0, 0.5));
+        // At rest: nothing to do.
+        assert!(!safety_triggered(0.2, 0.0, 0.0, 0.0, 3.0, 0.5));
+        // Below the floor while moving.
+        assert!(safety_triggered(0.3, 0.5, 0.5, 0.0, 3.0, 0.5));
+        // Closing at 10 m/s on a stopped car 10 m ahead: needs 5 m/s² > 3.
+        assert!(safety_triggered(10.0, 10.0, 0.0, 0.0, 3.0, 0.5));
+        // The same at 30 m: stoppable at 3 m/s² (16.7 m).
+        assert!(!safety_triggered(30.0, 10.0, 0.0, 0.0, 3.0, 0.5));
+        // Equal speeds, lead braking harder than the ego can: 5 m gap is not enough.
+        assert!(safety_triggered(5.0, 15.0, 15.0, -6.0, 3.0, 0.5));
+        assert!(!safety_triggered(60.0, 15.0, 15.0, -6.0, 3.0, 0.5));
+    }
 }
