@@ -81,6 +81,12 @@ pub fn write_outputs(dir: &Path, res: &SimResult, s: &Summary) -> anyhow::Result
     let sj = dir.join("summary.json");
     std::fs::write(&sj, serde_json::to_string_pretty(s)?)
         .with_context(|| format!("writing {}", sj.display()))?;
+    let cj = dir.join("crossings.csv");
+    let mut w = csv::Writer::from_path(&cj)?;
+    for c in &res.crossings {
+        w.serialize(c)?;
+    }
+    w.flush()?;
     let uj = dir.join("updates.csv");
     let mut w = csv::Writer::from_path(&uj)?;
     for u in &res.updates {

@@ -50,11 +50,14 @@ fn motor(poly: &Polynomial, map: &MotorMap) -> Motor {
     }
 }
 
-/// Build the instance. Speed limit and grade are taken along the
-/// position the car would reach cruising at its current speed (the OCP
-/// needs them per step, before it has chosen positions); the speed limit is
-/// the minimum over the stretch up to that position, so it is never
-/// optimistic.
+/// Build the instance. The OCP needs the grade and the speed limit per
+/// step, before it has chosen its positions: they are taken along
+/// `positions` (k = 0..n, the controller's best guess: the previous plan's
+/// positions shifted, or cruising at the current speed). The speed limit is
+/// the minimum over the stretch up to there (never optimistic) and, so that
+/// a guess that lags cannot hide a lower limit just ahead, over at least
+/// the distance covered at 1 m/s.
+#[allow(clippy::too_many_arguments)]
 pub fn build_instance(
     cfg: &VehicleConfig,
     plant: &Plant,
@@ -62,6 +65,7 @@ pub fn build_instance(
     sc: &Scenario,
     x: &Measured,
     pred: &Prediction,
+    positions: &[f64],
     bounds: (&[Option<f64>], &[Option<f64>]),
 ) -> OcpInstance {
     let c = &cfg.controller;
@@ -74,16 +78,18 @@ pub fn build_instance(
     let mut grade = Vec::with_capacity(n);
     let mut lim_so_far = sc.speed_limit_at(x.d_m).min(v_lim);
     for k in 0..=n {
-        let d_ahead = x.d_m + x.v_mps.max(1.0) * k as f64 * dt;
-        lim_so_far = lim_so_far.min(sc.speed_limit_at(d_ahead).min(v_lim));
-        v_max.push(lim_so_far.max(0.0));
+        let d_k = positions.get(k).copied().unwrap_or(x.d_m).max(x.d_m);
+        let d_lim = d_k.max(x.d_m + k as f64 * dt);
+        lim_so_far = lim_so_far.min(sc.speed_limit_at(d_lim).min(v_lim));
+        // A lower limit ahead (a turn) is approached along the braking
+        // envelope at 80 % of |a_min|: the bound never asks for a speed drop
+        // the car cannot make, whatever the position guess.
+        let reachable = x.v_mps + 0.8 * c.a_min_mps2 * k as f64 * dt;
+        v_max.push(lim_so_far.max(reachable).max(0.0));
         if k < n {
-            grade.push(sc.grade_at(d_ahead));
+            grade.push(sc.grade_at(d_k));
         }
     }
-    // The measured speed may exceed a limit that starts now (never by
-    // planning); keep the first bound feasible.
-    v_max[0] = v_max[0].max(x.v_mps);
     OcpInstance {
         format: "ecodrive-ocp/1".into(),
         horizon: Horizon { n, dt },

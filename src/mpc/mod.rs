@@ -27,6 +27,10 @@ use serde::Serialize;
 use std::time::Instant;
 use windows::{candidates, Kinematics};
 
+/// Largest constraint violation (own units) of a plan the controller
+/// accepts from a solve that did not converge.
+pub const FEASIBILITY_TOL: f64 = 1e-6;
+
 /// Where the inputs of the current plan come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -120,6 +124,8 @@ pub struct Mpc<'a> {
     opts: MpcOptions,
     warm: Option<PrimalDual>,
     plan: Option<Plan>,
+    /// Positions of the last successful plan: (its time s, d_k m).
+    plan_positions: Option<(f64, Vec<f64>)>,
     last_choice: Option<String>,
     updates: usize,
     /// The last update's OCP instance of the chosen candidate (for export).
@@ -141,6 +147,7 @@ impl<'a> Mpc<'a> {
             opts,
             warm: None,
             plan: None,
+            plan_positions: None,
             last_choice: None,
             updates: 0,
             last_instance: None,
@@ -151,6 +158,7 @@ impl<'a> Mpc<'a> {
     pub fn reset(&mut self) {
         self.warm = None;
         self.plan = None;
+        self.plan_positions = None;
         self.last_choice = None;
     }
 
@@ -195,6 +203,7 @@ impl<'a> Mpc<'a> {
                 false,
             );
         }
+        let positions = self.guess_positions(t_s, x, n, c.dt_s);
         cands
             .iter()
             .map(|cand| {
@@ -207,11 +216,43 @@ impl<'a> Mpc<'a> {
                         sc,
                         x,
                         pred,
+                        &positions,
                         (&cand.upper, &cand.lower),
                     ),
                 )
             })
             .collect()
+    }
+
+    /// The controller's guess of its positions over the horizon (k = 0..n):
+    /// the last plan's, shifted to now and offset to the measured position,
+    /// extended at its final speed; without a plan, cruising at the
+    /// measured speed.
+    fn guess_positions(&self, t_s: f64, x: &Measured, n: usize, dt: f64) -> Vec<f64> {
+        if let Some((t0, d)) = &self.plan_positions {
+            let k0 = ((t_s - t0) / dt).round();
+            if k0 >= 0.0 && (k0 as usize) < d.len() {
+                let k0 = k0 as usize;
+                let offset = x.d_m - d[k0];
+                let last = d.len() - 1;
+                let v_end = if last > 0 {
+                    (d[last] - d[last - 1]) / dt
+                } else {
+                    0.0
+                };
+                return (0..=n)
+                    .map(|k| {
+                        let j = k0 + k;
+                        if j <= last {
+                            d[j] + offset
+                        } else {
+                            d[last] + offset + v_end * (j - last) as f64 * dt
+                        }
+                    })
+                    .collect();
+            }
+        }
+        (0..=n).map(|k| x.d_m + x.v_mps * k as f64 * dt).collect()
     }
 
     /// One MPC update at time `t_s` from the measured state `x`.
@@ -233,11 +274,14 @@ impl<'a> Mpc<'a> {
         let (mut iterations, mut n_cand) = (0, 0);
         let mut last_status = String::from("no_candidate");
         let mut cands = self.instances(sc, t_s, x, pred);
-        // The previous choice first: it is the likeliest winner and the
-        // warm start fits it best.
-        if let Some(prev) = &self.last_choice {
+        // Candidates come earliest crossing first, "later" last. The
+        // previous choice goes first when it is a crossing (the likeliest
+        // winner, and the warm start fits it best); a previous "wait" does
+        // not, so that a window opening gets the full budget.
+        if let Some(prev) = self.last_choice.as_deref().filter(|p| !p.contains("later")) {
             if let Some(i) = cands.iter().position(|(l, _)| l == prev) {
-                cands.swap(0, i);
+                let c = cands.remove(i);
+                cands.insert(0, c);
             }
         }
         let mut secondary = self.opts.solve.clone();
@@ -248,7 +292,11 @@ impl<'a> Mpc<'a> {
             let res = solve_instance(&inst, opts, warm.as_ref());
             iterations += res.iterations;
             last_status = res.status.as_str().to_string();
-            if res.status.is_success() && !inject {
+            // A feasible point is a usable plan even when the solver stopped
+            // on its iteration budget (the budget of the secondary
+            // candidates, or of a hard instance): rank it by its objective.
+            let usable = res.status.is_success() || res.max_violation <= FEASIBILITY_TOL;
+            if usable && !inject {
                 if best.as_ref().is_none_or(|b| res.objective < b.0) {
                     best = Some((res.objective, label, res, inst));
                 }
@@ -274,6 +322,7 @@ impl<'a> Mpc<'a> {
                     source: PlanSource::Mpc,
                 };
                 self.warm = Some(res.primal_dual.clone());
+                self.plan_positions = Some((t_s, res.traj.x.iter().map(|s| s[0]).collect()));
                 self.last_instance = Some(inst);
                 self.last_choice = Some(label.clone());
                 (plan, res.status.as_str().to_string(), label, obj, false)

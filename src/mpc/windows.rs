@@ -4,7 +4,7 @@
 //! A *window* is a maximal interval in which the light is passable for
 //! planning (green; yellow too if `yellow_is_red` is false). Choosing window
 //! `[g, r)` of the stop line at `s` means: the ego's front stays at or
-//! behind `s` at every sample `t_k < g + dt` (so the crossing happens after
+//! behind `s − STOP_MARGIN_M` at every sample `t_k < g + dt` (so the crossing happens after
 //! `g`), and is past `s` at every sample `t_k ≥ r` (the crossing is
 //! complete by `r`). Choosing "later" keeps the front behind `s` over the
 //! whole horizon. Each intersection in reach gets its windows; the
@@ -12,6 +12,11 @@
 //! that survive a kinematic screen.
 
 use crate::scenario::{Scenario, SignalState};
+
+/// Distance the planned stopping point keeps behind a stop line, m. The
+/// planned front never rides the line itself, so that round-off in the
+/// solver and the plant cannot put it a micrometre past the line on red.
+pub const STOP_MARGIN_M: f64 = 0.2;
 
 /// A passable interval of one signal, absolute times, s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -199,8 +204,9 @@ pub fn candidates(
                 Choice::Later => (f64::INFINITY, f64::INFINITY),
             };
             // Screen: stay behind s until `open` must be possible ...
+            let hold = (s - STOP_MARGIN_M).max(kin.d0);
             let t_hold = (open + dt_s - t0_s).min(horizon);
-            if t_hold > 0.0 && kin.d_near(t_hold) > s + 1e-6 {
+            if t_hold > 0.0 && kin.d_near(t_hold) > hold + 1e-6 {
                 continue 'combo;
             }
             // ... and being past s by `close` must be possible, also behind the lead.
@@ -216,7 +222,7 @@ pub fn candidates(
             }
             for (k, &t) in times.iter().enumerate().skip(1) {
                 if t < open + dt_s - 1e-9 {
-                    upper[k] = Some(upper[k].map_or(s, |u: f64| u.min(s)));
+                    upper[k] = Some(upper[k].map_or(hold, |u: f64| u.min(hold)));
                 }
                 if t >= close - dt_s - 1e-9 {
                     lower[k] = Some(lower[k].map_or(s, |l: f64| l.max(s)));

@@ -308,7 +308,7 @@ pub fn run(
         // Stop-line crossings.
         for s in &sc.signals {
             let sl = s.stop_line_m;
-            if x.d_m < sl && r.next.d_m >= sl {
+            if x.d_m <= sl && r.next.d_m > sl {
                 let tc = t + dt * (sl - x.d_m) / (r.next.d_m - x.d_m);
                 crossings.push(Crossing {
                     signal: s.id.clone(),
