@@ -289,7 +289,14 @@ impl<'a> Mpc<'a> {
         for (i, (label, inst)) in cands.into_iter().enumerate() {
             n_cand += 1;
             let opts = if i == 0 { &self.opts.solve } else { &secondary };
-            let res = solve_instance(&inst, opts, warm.as_ref());
+            let mut res = solve_instance(&inst, opts, warm.as_ref());
+            // The warm start carries the previous plan's torque sign pattern;
+            // for a different window (stop instead of go) it can be the wrong
+            // quadrant. A warm solve that fails is retried cold.
+            if warm.is_some() && !res.status.is_success() && res.max_violation > FEASIBILITY_TOL {
+                iterations += res.iterations;
+                res = solve_instance(&inst, opts, None);
+            }
             iterations += res.iterations;
             last_status = res.status.as_str().to_string();
             // A feasible point is a usable plan even when the solver stopped
