@@ -115,72 +115,76 @@ pub fn markdown(outcomes: &[RunOutcome], wall_s: f64, machine: &str) -> String {
     md
 }
 
-/// Bar chart of R_SOC, same-segment saving and R_m per vehicle.
+/// Horizontal bar chart of R_SOC, same-segment saving and R_m per vehicle.
 pub fn distribution_figure(outcomes: &[RunOutcome], path: &Path) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
     let mut rows: Vec<&RunOutcome> = outcomes.iter().collect();
-    rows.sort_by(|a, b| b.summary.r_soc_pct.total_cmp(&a.summary.r_soc_pct));
+    rows.sort_by(|a, b| a.summary.r_soc_pct.total_cmp(&b.summary.r_soc_pct));
     let n = rows.len().max(1);
-    let root = BitMapBackend::new(path, (1500, 800)).into_drawing_area();
+    let height = (160 + 28 * n) as u32;
+    let root = BitMapBackend::new(path, (1300, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
-    let hi = rows
-        .iter()
-        .map(|o| o.summary.r_soc_pct.max(o.summary.segment_saving_pct))
-        .fold(1.0, f64::max)
-        * 1.1;
-    let lo = rows
-        .iter()
-        .map(|o| o.summary.r_m_pct.min(o.summary.r_soc_pct))
-        .fold(0.0, f64::min)
-        .min(0.0)
-        * 1.1;
-    let mut ch = ChartBuilder::on(&root)
-        .caption(
-            "Benefit of the eco-driving MPC over the lead, per vehicle (sorted by R_SOC)",
-            ("sans-serif", 22),
-        )
-        .margin(15)
-        .x_label_area_size(150)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..n as f64, lo..hi)
-        .map_err(|e| err(&e))?;
-    let names: Vec<String> = rows.iter().map(|o| o.summary.scenario.clone()).collect();
-    ch.configure_mesh()
-        .disable_x_mesh()
-        .x_labels(n)
-        .x_label_formatter(&|x| names.get(x.floor() as usize).cloned().unwrap_or_default())
-        .x_label_style(
-            ("sans-serif", 12)
-                .into_font()
-                .transform(FontTransform::Rotate90),
-        )
-        .y_desc("benefit (%)")
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(|e| err(&e))?;
     type Metric = fn(&RunOutcome) -> f64;
     let series: [(&str, RGBColor, f64, Metric); 3] = [
-        ("R_SOC", RGBColor(200, 60, 20), 0.05, |o| {
+        ("R_SOC", RGBColor(200, 60, 20), 0.68, |o| {
             o.summary.r_soc_pct
         }),
         (
             "same-segment saving (Wh/km)",
             RGBColor(20, 60, 200),
-            0.35,
+            0.40,
             |o| o.summary.segment_saving_pct,
         ),
-        ("R_m (split ablation)", RGBColor(0, 140, 60), 0.65, |o| {
+        ("R_m (split ablation)", RGBColor(0, 140, 60), 0.12, |o| {
             o.summary.r_m_pct
         }),
     ];
+    let all = || {
+        rows.iter()
+            .flat_map(|o| series.iter().map(move |s| (s.3)(o)))
+    };
+    let hi = all().fold(1.0, f64::max) * 1.08;
+    let lo = all().fold(0.0, f64::min) * 1.15;
+    let names: Vec<String> = rows.iter().map(|o| o.summary.scenario.clone()).collect();
+    let mut ch = ChartBuilder::on(&root)
+        .caption(
+            "Benefit of the eco-driving MPC over its lead, per vehicle",
+            ("sans-serif", 22),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(150)
+        .build_cartesian_2d(lo..hi, 0.0..n as f64)
+        .map_err(|e| err(&e))?;
+    ch.configure_mesh()
+        .disable_y_mesh()
+        .disable_y_axis()
+        .y_labels(0)
+        .x_desc("benefit over the lead (%)")
+        .axis_desc_style(("sans-serif", 16))
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(|e| err(&e))?;
+    let style =
+        ("sans-serif", 14)
+            .into_font()
+            .color(&BLACK)
+            .pos(plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Right,
+                plotters::style::text_anchor::VPos::Center,
+            ));
+    for (i, name) in names.iter().enumerate() {
+        let (x, y) = ch.backend_coord(&(lo, i as f64 + 0.5));
+        root.draw_text(name, &style, (x - 8, y))
+            .map_err(|e| err(&e))?;
+    }
     for (label, c, off, f) in series {
         ch.draw_series(rows.iter().enumerate().map(|(i, o)| {
-            let x = i as f64 + off;
-            let y = f(o);
+            let y = i as f64 + off;
+            let x = f(o);
             Rectangle::new(
-                [(x, 0.0_f64.min(y)), (x + 0.28, 0.0_f64.max(y))],
+                [(0.0_f64.min(x), y), (0.0_f64.max(x), y + 0.25)],
                 c.filled(),
             )
         }))
@@ -189,7 +193,7 @@ pub fn distribution_figure(outcomes: &[RunOutcome], path: &Path) -> Result<(), P
         .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.filled()));
     }
     ch.configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(SeriesLabelPosition::LowerRight)
         .background_style(WHITE.mix(0.9))
         .border_style(RGBColor(150, 150, 150))
         .label_font(("sans-serif", 15))
