@@ -1,5 +1,6 @@
 //! Exact first and second derivatives of the eco-driving OCP stages against
 //! central finite differences.
+#![allow(clippy::needless_range_loop)]
 
 use ecodrive::ocp::problem::EcoOcp;
 use ecodrive::ocp::OcpInstance;

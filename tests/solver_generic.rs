@@ -1,6 +1,7 @@
 //! The generic stage-wise IPM on small problems that know nothing about
 //! cars: KKT conditions checked independently from the returned
 //! primal–dual point.
+#![allow(clippy::needless_range_loop)]
 
 use ecodrive::solver::{
     self, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, Status, WarmStart,

@@ -2,6 +2,7 @@
 //! validation, and an evaluator of the exact mathematics of the format that
 //! is independent of any solver (objective and constraint violation of a
 //! given trajectory).
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;

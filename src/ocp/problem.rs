@@ -14,6 +14,7 @@
 //! the degenerate complementarity pairs `s ≥ 0` (zero gradient and zero
 //! multiplier at the optimum) that slow interior-point convergence, and two
 //! inputs and four rows per stage.
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use super::instance::{MotorPoly, OcpInstance, PolyKind, PowerDerivs};
 use crate::solver::{EvalError, OcpProblem, StageDerivs, StageDims, StageValues};
@@ -52,6 +53,7 @@ const FB: usize = 7;
 #[derive(Debug, Clone)]
 struct CPoly {
     terms: Vec<(usize, usize, f64)>,
+    dterms: Vec<DTerm>,
     amax: usize,
     bmax: usize,
     inv_ws: f64,
@@ -68,7 +70,24 @@ impl CPoly {
             .iter()
             .map(|t| (t[0] as usize, t[1] as usize, t[2]))
             .collect();
+        let dterms = terms
+            .iter()
+            .map(|&(a, b, c)| {
+                let (af, bf) = (a as f64, b as f64);
+                DTerm {
+                    a,
+                    b,
+                    c,
+                    ca: c * af,
+                    cb: c * bf,
+                    caa: c * af * (af - 1.0),
+                    cab: c * af * bf,
+                    cbb: c * bf * (bf - 1.0),
+                }
+            })
+            .collect();
         CPoly {
+            dterms,
             amax: terms.iter().map(|t| t.0).max().unwrap_or(0),
             bmax: terms.iter().map(|t| t.1).max().unwrap_or(0),
             terms,
@@ -105,27 +124,29 @@ impl CPoly {
     }
 
     fn derivs(&self, om: f64, t: f64) -> PowerDerivs {
-        let (yp, zp) = self.powers(om, t);
+        // powers shifted by two: Y[i + 2] = y^i, Y[0] = Y[1] = 0, so the
+        // derivative terms need no branches
+        let y = om * self.inv_ws;
+        let z = t * self.inv_ts;
+        let mut yp = [0.0f64; MAXP + 2];
+        let mut zp = [0.0f64; MAXP + 2];
+        yp[2] = 1.0;
+        zp[2] = 1.0;
+        for i in 1..=self.amax {
+            yp[i + 2] = yp[i + 1] * y;
+        }
+        for i in 1..=self.bmax {
+            zp[i + 2] = zp[i + 1] * z;
+        }
         let (mut p, mut py, mut pz, mut pyy, mut pyz, mut pzz) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-        for &(a, b, c) in &self.terms {
-            let af = a as f64;
-            let bf = b as f64;
-            p += c * yp[a] * zp[b];
-            if a >= 1 {
-                py += c * af * yp[a - 1] * zp[b];
-                if a >= 2 {
-                    pyy += c * af * (af - 1.0) * yp[a - 2] * zp[b];
-                }
-                if b >= 1 {
-                    pyz += c * af * bf * yp[a - 1] * zp[b - 1];
-                }
-            }
-            if b >= 1 {
-                pz += c * bf * yp[a] * zp[b - 1];
-                if b >= 2 {
-                    pzz += c * bf * (bf - 1.0) * yp[a] * zp[b - 2];
-                }
-            }
+        for tm in &self.dterms {
+            let (a, b) = (tm.a, tm.b);
+            p += tm.c * yp[a + 2] * zp[b + 2];
+            py += tm.ca * yp[a + 1] * zp[b + 2];
+            pz += tm.cb * yp[a + 2] * zp[b + 1];
+            pyy += tm.caa * yp[a] * zp[b + 2];
+            pyz += tm.cab * yp[a + 1] * zp[b + 1];
+            pzz += tm.cbb * yp[a + 2] * zp[b];
         }
         let (sw, st) = (self.inv_ws, self.inv_ts);
         let mut d = PowerDerivs {
@@ -144,6 +165,18 @@ impl CPoly {
         }
         d
     }
+}
+
+#[derive(Debug, Clone)]
+struct DTerm {
+    a: usize,
+    b: usize,
+    c: f64,
+    ca: f64,
+    cb: f64,
+    caa: f64,
+    cab: f64,
+    cbb: f64,
 }
 
 /// The eco-driving OCP as a stage-wise problem with a per-stage sign

@@ -1,6 +1,7 @@
 //! Synthetic MPC update sequences for benchmarks and tests: a lead vehicle
 //! driving a deterministic stop-and-go profile, shifted through time, and
 //! the ego following its own previous plan (perfect plant).
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use super::instance::OcpInstance;
 use super::solve::{shift_for, solve_instance_with, OcpResult, OcpWorkspace, SolveOptions};

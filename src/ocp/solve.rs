@@ -1,5 +1,6 @@
 //! Solving an instance: initial guess, the same-sign strategy, warm starts
 //! and the `ecodrive-ocp-solution/1` document.
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use super::instance::{OcpInstance, Trajectory};
 use super::problem::{EcoOcp, SignPattern, BRAKE_UNIT, TORQUE_UNIT};
@@ -216,14 +217,13 @@ pub fn to_trajectory(inst: &OcpInstance, w: &[Vec<f64>]) -> Trajectory {
     t
 }
 
+/// Lower- and upper-side row multipliers of every stage.
+type RowMultipliers<'a> = (&'a [Vec<f64>], &'a [Vec<f64>]);
+
 /// Sign pattern from a primal(–dual) point: the quadrant of the total
 /// torque; for stages whose torques both sit at zero, the side the sign-row
 /// multipliers push towards (if known).
-fn pattern_from(
-    w: &[Vec<f64>],
-    z: Option<(&[Vec<f64>], &[Vec<f64>])>,
-    n: usize,
-) -> Vec<SignPattern> {
+fn pattern_from(w: &[Vec<f64>], z: Option<RowMultipliers>, n: usize) -> Vec<SignPattern> {
     (0..n)
         .map(|k| {
             let (tf, tr) = (w[k][5], w[k][6]);
@@ -462,7 +462,12 @@ pub fn solve_instance_with(
                 }
             }
             trials.push(set);
-            for &(k, _) in flips.iter().take(opts.max_single_flips) {
+            let singles = if warm.is_some() {
+                0
+            } else {
+                opts.max_single_flips
+            };
+            for &(k, _) in flips.iter().take(singles) {
                 if trials.iter().all(|t| t != &vec![k]) {
                     trials.push(vec![k]);
                 }

@@ -1,4 +1,5 @@
 //! Small dense kernels on row-major slices (no allocation).
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 /// In-place Cholesky `M = L·Lᵀ` of an `n × n` row-major matrix (lower
 /// triangle overwritten with L). Returns false if not positive definite.

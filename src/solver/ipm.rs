@@ -6,6 +6,7 @@
 //! allowed) and a multiplier `z > 0`. Slacks and multipliers are eliminated
 //! stage-locally (barrier condensation), so each Newton step is an
 //! equality-constrained stage-wise QP solved by a Riccati recursion.
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use super::dense::{axpy, back_subst, cholesky, forward_subst};
 use super::{OcpProblem, Options, SolveResult, StageDerivs, StageValues, Status, WarmStart};
