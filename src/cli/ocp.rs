@@ -122,10 +122,14 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                 let (med, p95, max) = summary(&st.times);
                 let its: Vec<f64> = st.iterations.iter().map(|&i| i as f64).collect();
                 let (imed, _, imax) = summary(&its);
+                let imean = its.iter().sum::<f64>() / its.len().max(1) as f64;
+                let pmean = st.phases.iter().sum::<usize>() as f64 / st.phases.len().max(1) as f64;
+                let tmean = st.times.iter().sum::<f64>() / st.times.len().max(1) as f64;
                 println!(
-                    "{} N={n} updates={updates}: median {:.3} ms  p95 {:.3} ms  max {:.3} ms  iterations median {imed} max {imax}  failures {}  same-sign violations {}  worst violation {:.1e}",
+                    "{} N={n} updates={updates}: median {:.3} ms  mean {:.3} ms  p95 {:.3} ms  max {:.3} ms  iterations median {imed} mean {imean:.1} max {imax}  phases mean {pmean:.2}  failures {}  same-sign violations {}  worst violation {:.1e}",
                     if warm { "warm" } else { "cold" },
                     med * 1e3,
+                    tmean * 1e3,
                     p95 * 1e3,
                     max * 1e3,
                     st.failures,

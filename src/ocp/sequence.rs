@@ -41,6 +41,8 @@ pub struct SequenceStats {
     pub times: Vec<f64>,
     /// Iterations per solve (all phases).
     pub iterations: Vec<usize>,
+    /// Interior-point solves (phases) per update.
+    pub phases: Vec<usize>,
     /// Solves that did not reach optimal/acceptable or violate > 1e-6.
     pub failures: usize,
     /// Largest max-violation seen.
@@ -108,6 +110,7 @@ pub fn run_sequence(
         }
         stats.times.push(r.solve_time_s);
         stats.iterations.push(r.iterations);
+        stats.phases.push(r.phases);
         if !r.status.is_success() || r.max_violation > 1e-6 {
             stats.failures += 1;
         }

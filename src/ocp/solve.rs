@@ -402,7 +402,7 @@ pub fn solve_instance_with(
                 lam: Some(pd.lam.clone()),
                 z_lo: Some(pd.z_lo.clone()),
                 z_hi: Some(pd.z_hi.clone()),
-                mu: Some(1e-4),
+                mu: Some(1e-5),
             };
             if inst.options.same_sign_torques {
                 let pattern = pattern_from(&pd.w, Some((&pd.z_lo, &pd.z_hi)), n);
