@@ -421,7 +421,7 @@ pub fn solve_instance_with(
             let relaxed = runner.run(&free, &start);
             if inst.options.same_sign_torques {
                 let pattern = pattern_from(&relaxed.w, None, n);
-                let mut ws = warm_from(&relaxed, 1e-4);
+                let mut ws = warm_from(&relaxed, 1e-6);
                 project(&mut ws.w, &pattern);
                 let r = runner.run(&pattern, &ws);
                 (r, pattern)
@@ -485,7 +485,7 @@ pub fn solve_instance_with(
                         SignPattern::Free => SignPattern::Free,
                     };
                 }
-                let ws = warm_from(&res, 1e-5);
+                let ws = warm_from(&res, 1e-7);
                 let r2 = runner.run(&p2, &ws);
                 let significant =
                     r2.objective < res.objective - 1e-8 * res.objective.abs().max(1.0);
