@@ -1,6 +1,7 @@
 //! Synthetic MPC update sequences for benchmarks and tests: a lead vehicle
 //! driving a deterministic stop-and-go profile, shifted through time, and
 //! the ego following its own previous plan (perfect plant).
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use super::instance::OcpInstance;
 use super::solve::{shift_for, solve_instance_with, OcpResult, OcpWorkspace, SolveOptions};
@@ -40,6 +41,8 @@ pub struct SequenceStats {
     pub times: Vec<f64>,
     /// Iterations per solve (all phases).
     pub iterations: Vec<usize>,
+    /// Interior-point solves (phases) per update.
+    pub phases: Vec<usize>,
     /// Solves that did not reach optimal/acceptable or violate > 1e-6.
     pub failures: usize,
     /// Largest max-violation seen.
@@ -107,6 +110,7 @@ pub fn run_sequence(
         }
         stats.times.push(r.solve_time_s);
         stats.iterations.push(r.iterations);
+        stats.phases.push(r.phases);
         if !r.status.is_success() || r.max_violation > 1e-6 {
             stats.failures += 1;
         }
