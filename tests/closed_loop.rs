@@ -180,16 +180,18 @@ fn safety_layer_brakes_when_the_prediction_lies() {
     let sc = queue_scenario();
     // The controller is told the lead keeps its current speed forever; the
     // real lead stops at t ≈ 16 s.
-    let mut opts = SimOptions::default();
-    opts.predictor = Some(Arc::new(|sc: &Scenario, t: f64, _k: usize| {
-        let mut p = Prediction::ideal(sc, t, 150, 0.1);
-        let (d0, v0) = (p.rear_m[0], p.v_mps[0]);
-        for k in 0..p.rear_m.len() {
-            p.rear_m[k] = d0 + v0 * 0.1 * k as f64;
-            p.v_mps[k] = v0;
-        }
-        p
-    }));
+    let mut opts = SimOptions {
+        predictor: Some(Arc::new(|sc: &Scenario, t: f64, _k: usize| {
+            let mut p = Prediction::ideal(sc, t, 150, 0.1);
+            let (d0, v0) = (p.rear_m[0], p.v_mps[0]);
+            for k in 0..p.rear_m.len() {
+                p.rear_m[k] = d0 + v0 * 0.1 * k as f64;
+                p.v_mps[k] = v0;
+            }
+            p
+        })),
+        ..SimOptions::default()
+    };
     let res = run(&cfg, &plant, &sur, &sc, &opts);
     let s = summarize(&cfg, &plant, &sc, &res);
     assert!(s.safety_interventions >= 1, "{s:?}");
