@@ -10,6 +10,9 @@ use std::process::ExitCode;
 /// Arguments of `ecodrive baseline`.
 #[derive(Debug, clap::Args)]
 pub struct BaselineArgs {
+    /// Preset.
+    #[command(flatten)]
+    pub preset: super::PresetArg,
     /// `udds`, `hwfet`, `us06`, or a CSV file with columns `time_s,speed_mps`.
     #[arg(long, default_value = "udds")]
     pub cycle: String,

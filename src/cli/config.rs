@@ -6,6 +6,9 @@ use std::process::ExitCode;
 /// Arguments of `ecodrive config`.
 #[derive(Debug, clap::Args)]
 pub struct ConfigArgs {
+    /// Preset.
+    #[command(flatten)]
+    pub preset: super::PresetArg,
     /// Print the built-in defaults (ignores --vehicle).
     #[arg(long)]
     pub print_defaults: bool,

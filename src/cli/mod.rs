@@ -17,7 +17,8 @@ use std::process::ExitCode;
 #[command(name = "ecodrive", version, about, long_about = None)]
 pub struct Cli {
     /// Vehicle/controller preset (TOML); default: the built-in preset.
-    #[arg(long, global = true, value_name = "FILE")]
+    /// Also accepted after the subcommand (`ecodrive run --vehicle FILE`).
+    #[arg(long, value_name = "FILE")]
     pub vehicle: Option<PathBuf>,
     /// The subcommand.
     #[command(subcommand)]
@@ -45,16 +46,25 @@ pub enum Command {
 
 /// Run a parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
-    let cfg = load_config(cli.vehicle.as_deref())?;
+    let top = cli.vehicle;
+    let cfg = |p: &PresetArg| load_config(p.vehicle.as_deref().or(top.as_deref()));
     match cli.command {
-        Command::Motors(a) => motors::run(&cfg, a),
-        Command::Baseline(a) => baseline::run(&cfg, a),
-        Command::Config(a) => config::run(&cfg, a),
+        Command::Motors(a) => motors::run(&cfg(&a.preset)?, a),
+        Command::Baseline(a) => baseline::run(&cfg(&a.preset)?, a),
+        Command::Config(a) => config::run(&cfg(&a.preset)?, a),
         Command::Scenario(a) => scenario::run(a).map(|()| ExitCode::SUCCESS),
         Command::Ocp(a) => ocp::run(a).map(|()| ExitCode::SUCCESS),
-        Command::Run(a) => run::run_cmd(&cfg, a),
-        Command::Reproduce(a) => reproduce::run(&cfg, a),
+        Command::Run(a) => run::run_cmd(&cfg(&a.preset)?, a),
+        Command::Reproduce(a) => reproduce::run(&cfg(&a.preset)?, a),
     }
+}
+
+/// The `--vehicle FILE` option of the commands that use a preset.
+#[derive(Debug, Clone, clap::Args)]
+pub struct PresetArg {
+    /// Vehicle/controller preset (TOML); default: the built-in preset.
+    #[arg(long = "vehicle", value_name = "FILE")]
+    pub vehicle: Option<PathBuf>,
 }
 
 /// The preset from `--vehicle FILE`, or the built-in one.

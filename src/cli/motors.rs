@@ -12,6 +12,9 @@ use std::process::ExitCode;
 /// Arguments of `ecodrive motors`.
 #[derive(Debug, clap::Args)]
 pub struct MotorsArgs {
+    /// Preset.
+    #[command(flatten)]
+    pub preset: super::PresetArg,
     /// Directory for the figures (created if missing).
     #[arg(long, default_value = "out/motors")]
     pub out: PathBuf,

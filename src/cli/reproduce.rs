@@ -14,6 +14,9 @@ use std::time::Instant;
 /// Arguments of `ecodrive reproduce`.
 #[derive(Debug, clap::Args)]
 pub struct ReproduceArgs {
+    /// Preset.
+    #[command(flatten)]
+    pub preset: super::PresetArg,
     /// Output directory (report.md, runs.csv, figures, runs/).
     #[arg(long, default_value = "out/reproduce")]
     pub out: PathBuf,

@@ -12,6 +12,9 @@ use std::process::ExitCode;
 /// Arguments of `ecodrive run`.
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
+    /// Preset.
+    #[command(flatten)]
+    pub preset: super::PresetArg,
     /// Built-in scenario name (see `ecodrive scenario list`) or scenario file.
     #[arg(long, default_value = "analog-11084")]
     pub scenario: String,

@@ -76,9 +76,8 @@ pub enum ScenarioCommand {
         /// Traffic-light log (SaveTLSSwitchStates / SaveTLSStates output).
         #[arg(long)]
         tls: PathBuf,
-        /// SUMO vehicle id. (`--vehicle` is the global vehicle-preset
-        /// option of ecodrive, hence `--vehicle-id`.)
-        #[arg(long, visible_alias = "id", value_name = "ID")]
+        /// SUMO vehicle id.
+        #[arg(long = "vehicle", visible_aliases = ["vehicle-id", "id"], value_name = "ID")]
         vehicle_id: String,
         /// Output scenario file (.json or .json.gz); default: stdout.
         #[arg(long)]
