@@ -7,6 +7,7 @@ pub mod ocp;
 mod reproduce;
 mod run;
 pub mod scenario;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -41,6 +42,8 @@ pub enum Command {
     Run(run::RunArgs),
     /// The reference's benefit table and the distribution over the shipped set.
     Reproduce(reproduce::ReproduceArgs),
+    /// Monte Carlo sweep over scenarios × prediction-noise configurations × seeds (shardable); `sweep merge` combines shards.
+    Sweep(sweep::SweepArgs),
 }
 
 /// Run a parsed command line.
@@ -54,6 +57,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Ocp(a) => ocp::run(a).map(|()| ExitCode::SUCCESS),
         Command::Run(a) => run::run_cmd(&cfg, a),
         Command::Reproduce(a) => reproduce::run(&cfg, a),
+        Command::Sweep(a) => sweep::run(&cfg, a),
     }
 }
 

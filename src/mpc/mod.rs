@@ -12,6 +12,7 @@
 
 pub mod build;
 pub mod fallback;
+pub mod noise;
 pub mod prediction;
 pub mod windows;
 
@@ -80,8 +81,11 @@ pub struct UpdateRecord {
     pub objective: f64,
     /// Plan source after this update.
     pub source: PlanSource,
-    /// The hard no-overlap row could not be met by any candidate (the
-    /// least-violating plan was used or a fallback acted).
+    /// The hard no-overlap row (`gap_hard_min`) is infeasible for this
+    /// update's prediction: some predicted lead rear is closer than the ego
+    /// can stay behind even braking at `a_min` from now, or the chosen (or,
+    /// when every candidate failed, the least-violating) solve's trajectory
+    /// violates that row by more than 1 mm.
     pub hard_gap_infeasible: bool,
 }
 
@@ -254,12 +258,15 @@ impl<'a> Mpc<'a> {
                     source: PlanSource::Mpc,
                 };
                 self.warm = Some(res.primal_dual.clone());
+                let violated = hard_gap_violated(&inst, &res.traj);
                 self.last_instance = Some(inst);
-                (plan, res.status.as_str().to_string(), label, obj, false)
+                (plan, res.status.as_str().to_string(), label, obj, violated)
             }
             None => {
                 self.warm = least_bad.as_ref().map(|b| b.2.primal_dual.clone());
-                let hard_gap = least_bad.is_some();
+                let hard_gap = least_bad
+                    .as_ref()
+                    .is_some_and(|b| hard_gap_violated(&b.3, &b.2.traj));
                 let status = if inject {
                     "injected_failure".to_string()
                 } else {
@@ -284,6 +291,15 @@ impl<'a> Mpc<'a> {
                 (plan, status, "fallback".to_string(), f64::NAN, hard_gap)
             }
         };
+        let hard_gap_infeasible = hard_gap_infeasible
+            || hard_gap_unreachable(
+                x.d_m,
+                x.v_mps,
+                -c.a_min_mps2,
+                c.dt_s,
+                &pred.rear_m,
+                c.gap_hard_min_m,
+            );
         self.plan = Some(plan.clone());
         let rec = UpdateRecord {
             t_s,
@@ -298,4 +314,43 @@ impl<'a> Mpc<'a> {
         };
         (plan, rec)
     }
+}
+
+/// Tolerance of [`hard_gap_violated`], m.
+const HARD_GAP_TOL_M: f64 = 1e-3;
+
+/// Whether `traj` violates the hard no-overlap row `d_k ≤ lead_k − gap_hard_min`
+/// of `inst` by more than 1 mm at some k = 1..n.
+pub fn hard_gap_violated(inst: &OcpInstance, traj: &crate::ocp::Trajectory) -> bool {
+    let Some(g) = inst.car_following.gap_hard_min else {
+        return false;
+    };
+    traj.x
+        .iter()
+        .zip(&inst.lead.d)
+        .skip(1)
+        .any(|(x, ld)| x[0] > ld - g + HARD_GAP_TOL_M)
+}
+
+/// Whether the predicted lead rear `rear_m[k]` (m, k = 0..n at step `dt_s`)
+/// comes closer than `gap_m` to the ego at some k even if the ego, at
+/// `d0_m` with `v0_mps`, brakes at `decel_mps2` (> 0) from now in the OCP's
+/// discrete dynamics (`d_{k+1} = d_k + dt·v_k`, speed clamped at 0).
+pub fn hard_gap_unreachable(
+    d0_m: f64,
+    v0_mps: f64,
+    decel_mps2: f64,
+    dt_s: f64,
+    rear_m: &[f64],
+    gap_m: f64,
+) -> bool {
+    let (mut d, mut v) = (d0_m, v0_mps.max(0.0));
+    for r in rear_m.iter().skip(1) {
+        d += dt_s * v;
+        v = (v - decel_mps2 * dt_s).max(0.0);
+        if d > r - gap_m + HARD_GAP_TOL_M {
+            return true;
+        }
+    }
+    false
 }

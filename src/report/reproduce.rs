@@ -196,3 +196,347 @@ pub fn distribution_figure(outcomes: &[RunOutcome], path: &Path) -> Result<(), P
         .map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))
 }
+
+/// Markdown of the noise study: per configuration R_SOC statistics beside
+/// the reference's single draw, and the safety totals.
+pub fn noise_markdown(
+    table: &crate::study::sweep::Table,
+    ideal_r_soc_pct: Option<f64>,
+    seeds: usize,
+    wall_s: f64,
+    threads: usize,
+) -> String {
+    use crate::study::sweep::{reference_noise_configs, safety_markdown};
+    let mut md = String::new();
+    let _ = writeln!(md, "## Prediction uncertainty (vehicle 11084 analog)\n");
+    let _ = writeln!(
+        md,
+        "Noisy V2X predictions (SPEC §8, re-drawn at every MPC update); the plant replays the true lead. \
+         {seeds} seeds per configuration, {} runs in {wall_s:.1} s on {threads} threads ({:.1} runs/min), \
+         wall-time budgets off (iteration budgets only, results independent of load). The reference reports one \
+         random draw per configuration.\n",
+        table.rows.len(),
+        60.0 * table.rows.len() as f64 / wall_s.max(1e-9)
+    );
+    if let Some(r) = ideal_r_soc_pct {
+        let _ = writeln!(
+            md,
+            "Ideal V2X on the same scenario: R_SOC {r:.2} % (reference 18.65 %).\n"
+        );
+    }
+    let _ = writeln!(md, "| σ m/s² | μ m/s² | P_s s | runs | R_SOC mean % | std | p5 | p95 | min | max | ref. (one draw) | worst min gap m | hard-gap infeasible updates | fallbacks | safety | collisions | red |");
+    let _ = writeln!(
+        md,
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    );
+    let groups = table.group_stats();
+    for (cfg, reference) in reference_noise_configs() {
+        let Some(g) = groups.iter().find(|g| g.noise == cfg.label()) else {
+            continue;
+        };
+        let s = &g.r_soc;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {:.2} | {} | {} | {} | {} | {} |",
+            cfg.sigma_mps2, cfg.mu_mps2, cfg.phase_s, s.n, s.mean, s.std, s.p5, s.p95, s.min, s.max,
+            reference.map_or("—".to_string(), |r| format!("{r:.2} %")),
+            g.min_gap_m, g.hard_gap_infeasible_updates, g.fallbacks, g.safety_interventions,
+            g.collisions, g.red_crossings
+        );
+    }
+    let _ = writeln!(md);
+    md.push_str(&safety_markdown(&table.safety_totals()));
+    let _ = writeln!(
+        md,
+        "\nFigures: `noise_r_soc.png` (R_SOC against σ and against P_s: mean, p5–p95 band, every run, the \
+         reference's draws), `noise_predictions.png` (predicted lead speed under each noise type against the \
+         truth). Every run: `noise/sweep.csv` / `noise/sweep.parquet`.\n"
+    );
+    md
+}
+
+/// R_SOC against σ (μ = 0, no phase shift) and against P_s (no
+/// acceleration noise), plus the other configurations as labelled points.
+pub fn noise_figure(
+    table: &crate::study::sweep::Table,
+    ideal_r_soc_pct: Option<f64>,
+    path: &Path,
+) -> Result<(), PlotError> {
+    use crate::study::sweep::reference_noise_configs;
+    init_fonts();
+    let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
+    let root = BitMapBackend::new(path, (1500, 650)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let panels = root.split_evenly((1, 2));
+    let groups = table.group_stats();
+    let sig = table.f64s("sigma_mps2");
+    let mu = table.f64s("mu_mps2");
+    let ps = table.f64s("phase_s");
+    let r = table.f64s("r_soc_pct");
+    let all_r: Vec<f64> = r.iter().copied().chain(ideal_r_soc_pct).collect();
+    let lo = all_r.iter().copied().fold(0.0, f64::min) - 2.0;
+    let hi = all_r.iter().copied().fold(20.0, f64::max) + 2.0;
+    let refs = reference_noise_configs();
+    for (pi, panel) in panels.iter().enumerate() {
+        let by_sigma = pi == 0;
+        // Points on this panel's axis: (x, group).
+        let on_axis = |s: f64, m: f64, p: f64| {
+            if by_sigma {
+                (m == 0.0 && p == 0.0).then_some(s)
+            } else {
+                (s == 0.0 && m == 0.0).then_some(p)
+            }
+        };
+        let xmax = if by_sigma { 3.3 } else { 5.5 };
+        let mut ch = ChartBuilder::on(panel)
+            .caption(
+                if by_sigma {
+                    "R_SOC against acceleration noise σ (μ = 0)"
+                } else {
+                    "R_SOC against phase-shift window P_s"
+                },
+                ("sans-serif", 20),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(-0.1..xmax, lo..hi)
+            .map_err(|e| err(&e))?;
+        ch.configure_mesh()
+            .x_desc(if by_sigma { "σ (m/s²)" } else { "P_s (s)" })
+            .y_desc("R_SOC (%)")
+            .axis_desc_style(("sans-serif", 16))
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(|e| err(&e))?;
+        // Every run.
+        ch.draw_series((0..r.len()).filter_map(|i| {
+            on_axis(sig[i], mu[i], ps[i])
+                .map(|x| Circle::new((x, r[i]), 3, RGBColor(120, 120, 200).mix(0.5).filled()))
+        }))
+        .map_err(|e| err(&e))?
+        .label("each run")
+        .legend(|(x, y)| Circle::new((x + 9, y), 3, RGBColor(120, 120, 200).filled()));
+        // Mean line and p5–p95 bars.
+        let mut pts: Vec<(f64, f64, f64, f64)> = groups
+            .iter()
+            .filter_map(|g| {
+                on_axis(g.sigma_mps2, g.mu_mps2, g.phase_s)
+                    .map(|x| (x, g.r_soc.mean, g.r_soc.p5, g.r_soc.p95))
+            })
+            .collect();
+        if let Some(i) = ideal_r_soc_pct {
+            pts.push((0.0, i, i, i));
+        }
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let blue = RGBColor(20, 60, 200);
+        ch.draw_series(pts.iter().map(|&(x, _, p5, p95)| {
+            PathElement::new(vec![(x, p5), (x, p95)], blue.stroke_width(3))
+        }))
+        .map_err(|e| err(&e))?
+        .label("p5–p95")
+        .legend(move |(x, y)| {
+            PathElement::new(vec![(x + 9, y - 6), (x + 9, y + 6)], blue.stroke_width(3))
+        });
+        ch.draw_series(LineSeries::new(
+            pts.iter().map(|&(x, m, _, _)| (x, m)),
+            blue.stroke_width(2),
+        ))
+        .map_err(|e| err(&e))?
+        .label("mean (σ=0 / P_s=0: ideal V2X)")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], blue.stroke_width(2)));
+        // The reference's single draws.
+        let red = RGBColor(200, 30, 30);
+        let ref_pts: Vec<(f64, f64)> = refs
+            .iter()
+            .filter_map(|(c, rv)| Some((on_axis(c.sigma_mps2, c.mu_mps2, c.phase_s)?, (*rv)?)))
+            .chain(std::iter::once((0.0, 18.65)))
+            .collect();
+        ch.draw_series(
+            ref_pts
+                .iter()
+                .map(|&(x, y)| TriangleMarker::new((x, y), 8, red.filled())),
+        )
+        .map_err(|e| err(&e))?
+        .label("reference (one draw)")
+        .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, red.filled()));
+        // Off-axis configurations (μ ≠ 0 or combined), at their σ or P_s.
+        let green = RGBColor(0, 140, 60);
+        let off: Vec<(f64, f64, String)> = groups
+            .iter()
+            .filter(|g| on_axis(g.sigma_mps2, g.mu_mps2, g.phase_s).is_none())
+            .filter(|g| {
+                if by_sigma {
+                    g.sigma_mps2 > 0.0
+                } else {
+                    g.phase_s > 0.0
+                }
+            })
+            .map(|g| {
+                let x = if by_sigma { g.sigma_mps2 } else { g.phase_s };
+                (x, g.r_soc.mean, g.noise.clone())
+            })
+            .collect();
+        ch.draw_series(off.iter().map(|(x, y, l)| {
+            EmptyElement::at((*x, *y))
+                + Cross::new((0, 0), 6, green.stroke_width(2))
+                + Text::new(l.clone(), (6, -14), ("sans-serif", 12))
+        }))
+        .map_err(|e| err(&e))?
+        .label("other configurations (mean)")
+        .legend(move |(x, y)| Cross::new((x + 9, y), 5, green.stroke_width(2)));
+        ch.configure_series_labels()
+            .position(SeriesLabelPosition::LowerLeft)
+            .background_style(WHITE.mix(0.9))
+            .border_style(RGBColor(150, 150, 150))
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))
+}
+
+/// Predicted lead speed over one horizon under each noise type (draws of
+/// updates 0..`draws` of seed `seed`) against the truth, at the update time
+/// `t0_s` where the lead's speed varies most over the horizon.
+pub fn prediction_figure(
+    sc: &crate::scenario::Scenario,
+    n: usize,
+    dt_s: f64,
+    draws: usize,
+    seed: u64,
+    path: &Path,
+) -> Result<(), PlotError> {
+    use crate::mpc::noise::{update_rng, NoiseConfig};
+    use crate::mpc::prediction::Prediction;
+    init_fonts();
+    let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
+    // The most eventful horizon (largest speed range), on a 1 s grid.
+    let trip = sc.duration_s();
+    let horizon = n as f64 * dt_s;
+    let mut t0 = 0.0;
+    let mut best = -1.0;
+    let mut t = 0.0;
+    while t + horizon <= trip {
+        let p = Prediction::ideal(sc, t, n, dt_s);
+        let (a, b) = p
+            .v_mps
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        if b - a > best {
+            best = b - a;
+            t0 = t;
+        }
+        t += 1.0;
+    }
+    let truth = Prediction::ideal(sc, t0, n, dt_s);
+    let cases = [
+        (
+            "acceleration noise σ = 0.75 m/s²",
+            NoiseConfig {
+                sigma_mps2: 0.75,
+                mu_mps2: 0.0,
+                phase_s: 0.0,
+            },
+        ),
+        (
+            "acceleration noise σ = 0.2, μ = 0.5 m/s²",
+            NoiseConfig {
+                sigma_mps2: 0.2,
+                mu_mps2: 0.5,
+                phase_s: 0.0,
+            },
+        ),
+        (
+            "phase shift P_s = 5 s",
+            NoiseConfig {
+                sigma_mps2: 0.0,
+                mu_mps2: 0.0,
+                phase_s: 5.0,
+            },
+        ),
+        (
+            "combined σ = 0.5 m/s², P_s = 3 s",
+            NoiseConfig {
+                sigma_mps2: 0.5,
+                mu_mps2: 0.0,
+                phase_s: 3.0,
+            },
+        ),
+    ];
+    let preds: Vec<Vec<Prediction>> = cases
+        .iter()
+        .map(|(_, c)| {
+            (0..draws)
+                .map(|u| c.apply(&truth, dt_s, &mut update_rng(seed, u)))
+                .collect()
+        })
+        .collect();
+    let vmax = preds
+        .iter()
+        .flatten()
+        .flat_map(|p| p.v_mps.iter().copied())
+        .chain(truth.v_mps.iter().copied())
+        .fold(1.0, f64::max)
+        * 1.05;
+    let root = BitMapBackend::new(path, (1500, 1000)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let panels = root.split_evenly((2, 2));
+    for (panel, ((title, _), ps)) in panels.iter().zip(cases.iter().zip(&preds)) {
+        let mut ch = ChartBuilder::on(panel)
+            .caption(
+                format!("{title} — {} from t = {t0:.0} s", sc.name),
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..horizon, 0.0..vmax)
+            .map_err(|e| err(&e))?;
+        ch.configure_mesh()
+            .x_desc("horizon time (s)")
+            .y_desc("predicted lead speed (m/s)")
+            .axis_desc_style(("sans-serif", 14))
+            .label_style(("sans-serif", 12))
+            .draw()
+            .map_err(|e| err(&e))?;
+        for (i, p) in ps.iter().enumerate() {
+            let s = ch
+                .draw_series(LineSeries::new(
+                    p.v_mps
+                        .iter()
+                        .enumerate()
+                        .map(|(k, &v)| (k as f64 * dt_s, v)),
+                    RGBColor(30, 110, 220).mix(0.45).stroke_width(1),
+                ))
+                .map_err(|e| err(&e))?;
+            if i == 0 {
+                s.label(format!("{draws} noisy predictions (one per update seed)"))
+                    .legend(|(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], RGBColor(30, 110, 220))
+                    });
+            }
+        }
+        ch.draw_series(LineSeries::new(
+            truth
+                .v_mps
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| (k as f64 * dt_s, v)),
+            BLACK.stroke_width(3),
+        ))
+        .map_err(|e| err(&e))?
+        .label("truth (ideal V2X)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(3)));
+        ch.configure_series_labels()
+            .position(SeriesLabelPosition::LowerLeft)
+            .background_style(WHITE.mix(0.9))
+            .border_style(RGBColor(150, 150, 150))
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))
+}

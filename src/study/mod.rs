@@ -1,5 +1,6 @@
 //! Batches of closed-loop runs: the reproduction of the reference's
-//! benefit table and the distribution over the shipped scenario set.
+//! benefit table and the distribution over the shipped scenario set, and
+//! Monte Carlo sweeps under prediction noise ([`sweep`]).
 //!
 //! Runs are independent and executed in parallel (rayon); every run's
 //! result depends only on its scenario and configuration, and results are
@@ -12,6 +13,8 @@ use crate::scenario::Scenario;
 use crate::sim::metrics::{summarize, Summary};
 use crate::sim::{run, SimOptions, SimResult};
 use rayon::prelude::*;
+
+pub mod sweep;
 
 /// The reference's results (SPEC §10): vehicle, R_SOC %, R_m %, average
 /// solve time s, period s.

@@ -1,0 +1,245 @@
+//! `ecodrive sweep`: scenarios × noise configurations × seeds, in parallel,
+//! optionally one deterministic shard of the grid; `ecodrive sweep merge`
+//! combines shard outputs.
+
+use super::run::sim_options;
+use anyhow::{bail, Context};
+use ecodrive::config::VehicleConfig;
+use ecodrive::models::Plant;
+use ecodrive::mpc::noise::NoiseConfig;
+use ecodrive::study::sweep::{
+    markdown, merge, read_dir, run_specs, write_dir, Grid, Manifest, Shard, SweepOptions, Table,
+    MANIFEST_FORMAT,
+};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Arguments of `ecodrive sweep`.
+#[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct SweepArgs {
+    /// `merge`: combine shard outputs.
+    #[command(subcommand)]
+    pub cmd: Option<SweepCmd>,
+    /// Grid file (TOML: scenarios, [[noise]], seeds, master_seed); overrides
+    /// the grid flags.
+    #[arg(long, value_name = "FILE")]
+    pub grid: Option<PathBuf>,
+    /// Scenarios (names or paths), comma separated.
+    #[arg(long, value_delimiter = ',', default_value = "analog-11084")]
+    pub scenarios: Vec<String>,
+    /// Acceleration noise σ values, m/s², comma separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0",
+        allow_hyphen_values = true
+    )]
+    pub sigma: Vec<f64>,
+    /// Acceleration noise μ values, m/s², comma separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0",
+        allow_hyphen_values = true
+    )]
+    pub mu: Vec<f64>,
+    /// Phase-shift windows P_s, s, comma separated.
+    #[arg(long, value_delimiter = ',', default_value = "0")]
+    pub phase: Vec<f64>,
+    /// Seeds per (scenario, noise configuration).
+    #[arg(long, default_value_t = 4)]
+    pub seeds: usize,
+    /// Master seed.
+    #[arg(long, default_value_t = 0)]
+    pub master_seed: u64,
+    /// Run only shard I of N (1-based), e.g. `--shard 3/16`.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Output directory (sweep.csv, sweep.parquet, sweep.json, report.md).
+    #[arg(long, default_value = "out/sweep")]
+    pub out: PathBuf,
+    /// Keep the MPC's wall-time budgets (results then depend on machine load).
+    #[arg(long)]
+    pub timed: bool,
+    /// Apply the OCP's planned split instead of re-splitting on the plant maps.
+    #[arg(long)]
+    pub planned_split: bool,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Sweep subcommands.
+#[derive(Debug, clap::Subcommand)]
+pub enum SweepCmd {
+    /// Combine shard output directories into the table of the whole grid.
+    Merge(MergeArgs),
+}
+
+/// Arguments of `ecodrive sweep merge`.
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// Shard output directories (each with sweep.json and sweep.csv).
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// Output directory of the merged table.
+    #[arg(long, default_value = "out/sweep")]
+    pub out: PathBuf,
+}
+
+/// The grid from the file or the flags (σ × μ × P_s product).
+fn grid_of(args: &SweepArgs) -> anyhow::Result<Grid> {
+    if let Some(p) = &args.grid {
+        return Grid::from_file(p).with_context(|| format!("reading grid {}", p.display()));
+    }
+    let mut noise = Vec::new();
+    for &s in &args.sigma {
+        for &m in &args.mu {
+            for &p in &args.phase {
+                noise.push(NoiseConfig {
+                    sigma_mps2: s,
+                    mu_mps2: m,
+                    phase_s: p,
+                });
+            }
+        }
+    }
+    let g = Grid {
+        scenarios: args.scenarios.clone(),
+        noise,
+        seeds: args.seeds,
+        master_seed: args.master_seed,
+    };
+    g.validate().context("grid from the command-line flags")?;
+    Ok(g)
+}
+
+/// Run `ecodrive sweep`.
+pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
+    if let Some(SweepCmd::Merge(m)) = args.cmd {
+        return run_merge(m);
+    }
+    let grid = grid_of(&args)?;
+    let shard = match &args.shard {
+        Some(s) => Shard::parse(s)?,
+        None => Shard::ALL,
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()
+        .context("building the thread pool")?;
+    let t0 = Instant::now();
+    let plant = Plant::from_config(cfg)?;
+    let sur = plant
+        .drivetrain
+        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let mut scenarios = BTreeMap::new();
+    for name in &grid.scenarios {
+        let sc =
+            ecodrive::scenario::load(name).with_context(|| format!("loading scenario `{name}`"))?;
+        scenarios.insert(name.clone(), Arc::new(sc));
+    }
+    let specs = grid.shard(shard);
+    let bar = if args.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(specs.len() as u64)
+    };
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:40}] {pos}/{len} runs (eta {eta}) {msg}",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let opts = SweepOptions {
+        sim: sim_options(args.planned_split, false),
+        deterministic: !args.timed,
+    };
+    let runs = pool.install(|| {
+        run_specs(cfg, &plant, &sur, &scenarios, &specs, &opts, &|r| {
+            bar.set_message(format!(
+                "{} {} #{}: R_SOC {:.1} %",
+                r.spec.scenario,
+                r.spec.noise.label(),
+                r.spec.seed_index,
+                r.summary.r_soc_pct
+            ));
+            bar.inc(1);
+        })
+    });
+    bar.finish_and_clear();
+    let wall = t0.elapsed().as_secs_f64();
+    let table = Table::from_runs(&runs);
+    let manifest = Manifest {
+        format: MANIFEST_FORMAT.into(),
+        grid,
+        shard,
+        deterministic: opts.deterministic,
+        columns: table.columns.clone(),
+        types: table.types.clone(),
+        run_indices: specs.iter().map(|s| s.index).collect(),
+        wall_s: wall,
+        threads: pool.current_num_threads(),
+    };
+    write_dir(&args.out, &table, &manifest)
+        .with_context(|| format!("writing {}", args.out.display()))?;
+    let md = markdown(
+        &table,
+        &format!(
+            "ecodrive sweep, shard {}/{} ({} runs, {wall:.1} s on {} threads)",
+            shard.index,
+            shard.count,
+            runs.len(),
+            manifest.threads
+        ),
+    );
+    let rp = args.out.join("report.md");
+    std::fs::write(&rp, &md).with_context(|| format!("writing {}", rp.display()))?;
+    print!("{md}");
+    println!(
+        "{} runs in {wall:.1} s ({:.1} runs/min); tables in {}",
+        runs.len(),
+        60.0 * runs.len() as f64 / wall.max(1e-9),
+        args.out.display()
+    );
+    let s = table.safety_totals();
+    Ok(if s.collisions + s.red_crossings == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+fn run_merge(args: MergeArgs) -> anyhow::Result<ExitCode> {
+    let mut parts = Vec::new();
+    for d in &args.dirs {
+        parts.push(read_dir(d).with_context(|| format!("reading shard {}", d.display()))?);
+    }
+    if parts.is_empty() {
+        bail!("no shard directory given");
+    }
+    let (m, t) = merge(&parts)?;
+    write_dir(&args.out, &t, &m).with_context(|| format!("writing {}", args.out.display()))?;
+    let md = markdown(
+        &t,
+        &format!("ecodrive sweep, {} shards merged", parts.len()),
+    );
+    let rp = args.out.join("report.md");
+    std::fs::write(&rp, &md).with_context(|| format!("writing {}", rp.display()))?;
+    print!("{md}");
+    println!(
+        "merged {} shards, {} runs, into {}",
+        parts.len(),
+        t.rows.len(),
+        args.out.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
