@@ -84,6 +84,10 @@ fn grid_shards_partition_the_runs_and_keep_their_seeds() {
     seeds.sort_unstable();
     seeds.dedup();
     assert_eq!(seeds.len(), all.len(), "distinct seeds");
+    // The ideal configuration draws nothing: one run per scenario.
+    g.noise.push(NoiseConfig::IDEAL);
+    assert_eq!(g.len(), 30);
+    assert_eq!(g.runs().len(), 30);
     assert_eq!(Shard::parse("2/4").unwrap(), Shard { index: 2, count: 4 });
     for bad in ["0/4", "5/4", "1/0", "x/2", "3"] {
         assert!(Shard::parse(bad).is_err(), "{bad}");

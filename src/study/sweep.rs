@@ -180,9 +180,15 @@ impl Grid {
         Ok(())
     }
 
-    /// Total number of runs.
+    /// Total number of runs (the ideal configuration runs once per
+    /// scenario: it draws nothing, so every seed would repeat it).
     pub fn len(&self) -> usize {
-        self.scenarios.len() * self.noise.len() * self.seeds
+        let ideal = self
+            .noise
+            .iter()
+            .filter(|n| **n == NoiseConfig::IDEAL)
+            .count();
+        self.scenarios.len() * ((self.noise.len() - ideal) * self.seeds + ideal)
     }
 
     /// Whether the grid has no run.
@@ -190,12 +196,18 @@ impl Grid {
         self.len() == 0
     }
 
-    /// All runs, numbered 0.. in scenario, noise, seed order.
+    /// All runs, numbered 0.. in scenario, noise, seed order (the ideal
+    /// configuration with seed index 0 only).
     pub fn runs(&self) -> Vec<RunSpec> {
         let mut out = Vec::with_capacity(self.len());
         for sc in &self.scenarios {
             for noise in &self.noise {
-                for seed_index in 0..self.seeds {
+                let seeds = if *noise == NoiseConfig::IDEAL {
+                    1
+                } else {
+                    self.seeds
+                };
+                for seed_index in 0..seeds {
                     out.push(RunSpec {
                         index: out.len(),
                         scenario: sc.clone(),
