@@ -1,7 +1,7 @@
 //! `ecodrive scenario …`: list, show, check, plot and import traffic
 //! scenarios.
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use ecodrive::scenario::{self, sumo, AuditLimits, Scenario};
 use std::io::Write;
@@ -41,6 +41,18 @@ pub enum ScenarioCommand {
         /// Count crossings on yellow as red.
         #[arg(long)]
         yellow_is_red: bool,
+        /// Largest acceleration allowed, m/s².
+        #[arg(long, default_value_t = AuditLimits::default().max_accel_mps2)]
+        max_accel: f64,
+        /// Largest deceleration allowed (positive), m/s².
+        #[arg(long, default_value_t = AuditLimits::default().max_decel_mps2)]
+        max_decel: f64,
+        /// Jerk amplitude that makes a reversal count as chatter, m/s³.
+        #[arg(long, default_value_t = AuditLimits::default().chatter_jerk_mps3)]
+        chatter_jerk: f64,
+        /// Most chatter reversals allowed in any 1 s window.
+        #[arg(long, default_value_t = AuditLimits::default().max_reversals_per_s)]
+        max_reversals: usize,
         /// Print the audit report as JSON.
         #[arg(long)]
         json: bool,
@@ -64,9 +76,10 @@ pub enum ScenarioCommand {
         /// Traffic-light log (SaveTLSSwitchStates / SaveTLSStates output).
         #[arg(long)]
         tls: PathBuf,
-        /// Vehicle id.
-        #[arg(long)]
-        vehicle: String,
+        /// SUMO vehicle id. (`--vehicle` is the global vehicle-preset
+        /// option of ecodrive, hence `--vehicle-id`.)
+        #[arg(long, visible_alias = "id", value_name = "ID")]
+        vehicle_id: String,
         /// Output scenario file (.json or .json.gz); default: stdout.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -97,6 +110,19 @@ fn load(name: &str) -> Result<Scenario> {
 
 /// Run `ecodrive scenario …`.
 pub fn run(args: ScenarioArgs) -> Result<()> {
+    match run_inner(args) {
+        // `ecodrive scenario list | head` closes the pipe early: not an error.
+        Err(e)
+            if e.downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe) =>
+        {
+            Ok(())
+        }
+        r => r,
+    }
+}
+
+fn run_inner(args: ScenarioArgs) -> Result<()> {
     let mut out = std::io::stdout().lock();
     match args.command {
         ScenarioCommand::List { json } => {
@@ -125,8 +151,8 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             }
             writeln!(
                 out,
-                "{:<22} {:>10} {:>11} {:>8} {:>6} {:>9}  {}",
-                "name", "duration_s", "distance_m", "signals", "stops", "mean_m/s", "description"
+                "{:<22} {:>10} {:>11} {:>8} {:>6} {:>9}  description",
+                "name", "duration_s", "distance_m", "signals", "stops", "mean_m/s"
             )?;
             for r in &rows {
                 match r {
@@ -164,11 +190,19 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
         ScenarioCommand::Check {
             scenario: name,
             yellow_is_red,
+            max_accel,
+            max_decel,
+            chatter_jerk,
+            max_reversals,
             json,
         } => {
             let sc = load(&name)?;
             let limits = AuditLimits {
                 yellow_is_red,
+                max_accel_mps2: max_accel,
+                max_decel_mps2: max_decel,
+                chatter_jerk_mps3: chatter_jerk,
+                max_reversals_per_s: max_reversals,
                 ..AuditLimits::default()
             };
             let rep = scenario::audit(&sc, &limits);
@@ -224,11 +258,14 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             }
             out.flush()?;
             if !rep.passed {
-                bail!(
-                    "scenario {} fails the realism audit: {}",
+                // Exit code 1 = audit failed, whatever main() does with
+                // errors (load and validation errors are returned as errors).
+                eprintln!(
+                    "error: scenario {} fails the realism audit: {}",
                     sc.name,
                     rep.failures.join("; ")
                 );
+                std::process::exit(1);
             }
             Ok(())
         }
@@ -245,7 +282,7 @@ pub fn run(args: ScenarioArgs) -> Result<()> {
             net,
             fcd,
             tls,
-            vehicle,
+            vehicle_id: vehicle,
             out: dest,
             name,
             length,

@@ -20,7 +20,8 @@
 //! The position is the sum of the lengths of the lanes left behind plus
 //! SUMO's `pos` (the front bumper on the current lane); a lane change keeps
 //! the offset. A signal is every connection with a `tl` on that path: its
-//! stop line is the end of the incoming lane, its timeline the log's state
+//! stop line is the end of the incoming lane (minus a `<stopOffset>` that
+//! applies to passenger cars), its timeline the log's state
 //! character at `linkIndex` (`G`/`g`/`o`/`O` green, `y`/`Y` yellow, `r`/`R`/
 //! `u`/`s` red). Time is rebased so the vehicle's first record is t = 0;
 //! the SUMO time of t = 0 is kept in the metadata.
@@ -67,12 +68,25 @@ impl Default for ImportOptions {
     }
 }
 
+/// A `<connection>` as read: from, fromLane, to, toLane, via, tl, linkIndex.
+type Conn = (
+    String,
+    String,
+    String,
+    String,
+    Option<String>,
+    Option<String>,
+    Option<String>,
+);
+
 /// A lane of the network.
 #[derive(Debug, Clone)]
 struct Lane {
     id: String,
     length: f64,
     speed: f64,
+    /// Stop line distance before the lane end (`<stopOffset>`), m.
+    stop_offset: f64,
     /// (position along the lane scaled to `length`, grade rad) pieces.
     grade: Vec<(f64, f64)>,
 }
@@ -144,7 +158,10 @@ fn walk(
             ScenarioError::Syntax {
                 file: file.clone(),
                 location: format!("byte {}", reader.buffer_position()),
-                message: if msg.contains("end of file") || msg.contains("EOF") {
+                message: if msg.contains("end of input")
+                    || msg.contains("end of file")
+                    || msg.contains("EOF")
+                {
                     format!("truncated XML: {msg}")
                 } else {
                     msg
@@ -221,13 +238,25 @@ fn num(file: &str, element: &str, field: &str, s: Option<String>) -> Result<f64,
     }
 }
 
+/// Whether a `<stopOffset>` applies to passenger cars (SUMO: `vClasses`
+/// lists the classes it applies to, `exceptions` the ones it does not).
+fn stop_offset_applies(e: &BytesStart) -> bool {
+    let has =
+        |k: &[u8]| attr(e, k).map(|v| v.split_whitespace().any(|c| c == "passenger" || c == "all"));
+    has(b"vClasses").unwrap_or(true) && !has(b"exceptions").unwrap_or(false)
+}
+
 fn grade_pieces(shape: &str, length: f64) -> Vec<(f64, f64)> {
-    let pts: Vec<Vec<f64>> = shape
+    // SUMO writes "x,y,z", but omits z for points at z = 0 ("x,y").
+    let mut pts: Vec<Vec<f64>> = shape
         .split_whitespace()
         .map(|p| p.split(',').filter_map(|c| c.parse().ok()).collect())
         .collect();
-    if pts.len() < 2 || pts.iter().any(|p| p.len() < 3) {
+    if pts.len() < 2 || pts.iter().all(|p| p.len() < 3) || pts.iter().any(|p| p.len() < 2) {
         return vec![(0.0, 0.0)];
+    }
+    for p in &mut pts {
+        p.resize(3, 0.0);
     }
     let segs: Vec<(f64, f64)> = pts
         .windows(2)
@@ -256,23 +285,19 @@ impl Network {
         let mut edge_ix: HashMap<String, usize> = HashMap::new();
         let mut edge_lanes: Vec<Vec<usize>> = Vec::new();
         let mut cur_edge: Option<usize> = None;
-        let mut conns: Vec<(
-            String,
-            String,
-            String,
-            String,
-            Option<String>,
-            Option<String>,
-            Option<String>,
-        )> = Vec::new();
+        let mut cur_lane: Option<usize> = None;
+        let mut edge_stop: Vec<f64> = Vec::new();
+        let mut conns: Vec<Conn> = Vec::new();
         let mut n_el = 0usize;
         walk(
             path,
             &[b"net"],
-            |e, _| {
+            |e, empty| {
                 n_el += 1;
                 match e.name().as_ref() {
                     b"edge" => {
+                        cur_lane = None;
+                        edge_stop.push(0.0);
                         let id = attr(e, b"id").unwrap_or_default();
                         let ix = edge_lanes.len();
                         edge_ix.insert(id, ix);
@@ -292,9 +317,21 @@ impl Network {
                             id,
                             length,
                             speed,
+                            stop_offset: edge_stop[edge],
                             grade,
                         });
                         edge_lanes[edge].push(ix);
+                        cur_lane = (!empty).then_some(ix);
+                    }
+                    b"stopOffset" => {
+                        let v = num(&file, "<stopOffset>", "value", attr(e, b"value"))?;
+                        if stop_offset_applies(e) {
+                            match (cur_lane, cur_edge) {
+                                (Some(l), _) => net.lanes[l].stop_offset = v,
+                                (None, Some(ed)) => edge_stop[ed] = v,
+                                _ => {}
+                            }
+                        }
                     }
                     b"connection" => {
                         let g = |k: &[u8]| attr(e, k).unwrap_or_default();
@@ -310,6 +347,7 @@ impl Network {
                     }
                     b"junction" | b"tlLogic" | b"roundabout" | b"location" | b"type" => {
                         cur_edge = None;
+                        cur_lane = None;
                     }
                     _ => {}
                 }
@@ -463,7 +501,7 @@ fn read_fcd(path: &Path, vehicle: &str) -> Result<Fcd, ScenarioError> {
                 b"vehicle" => {
                     let mut id_match = false;
                     let (mut lane, mut pos, mut speed) = (None, None, None);
-                    for a in e.attributes().flatten() {
+                    for a in e.attributes().with_checks(false).flatten() {
                         match a.key.as_ref() {
                             b"id" => {
                                 if a.value.as_ref() == target {
@@ -631,7 +669,7 @@ pub fn import(
     let dt = recs[1].time - recs[0].time;
     for w in recs.windows(2) {
         let step = w[1].time - w[0].time;
-        if !(step > 0.0) || (step - dt).abs() > 1e-6 * dt.max(1.0) + 1e-6 {
+        if step.is_nan() || step <= 0.0 || (step - dt).abs() > 1e-6 * dt.max(1.0) + 1e-6 {
             return Err(ScenarioError::Inconsistent {
                 file: fcd_file,
                 message: format!(
@@ -684,7 +722,7 @@ pub fn import(
                 if !arc.lateral {
                     let stop = offset + net.lanes[from].length;
                     if let Some((t, li)) = arc.tl {
-                        crossings.push((t, li, stop));
+                        crossings.push((t, li, stop - net.lanes[from].stop_offset));
                     }
                     offset = stop;
                     let l = &net.lanes[arc.to];
@@ -801,7 +839,6 @@ pub fn import(
             },
         })
         .collect();
-    let mut grade_pairs = grade_pairs;
     grade_pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let sc = Scenario {
         name: opts

@@ -67,14 +67,14 @@ SIDE_SPEED = 13.89  # m/s
 # (main left min, max), (side min, max). Yellow 4 s, all-red 2 s after each
 # yellow. Cycle = sum of greens + 3*(4+2) = 18 s of clearance.
 TIMING = {
-    "J1": ((30, 62), (6, 14), (12, 36)),
-    "J2": ((34, 70), (6, 16), (14, 40)),
-    "J3": ((38, 74), (8, 16), (16, 40)),
-    "J4": ((30, 60), (6, 14), (12, 34)),
-    "J5": ((40, 76), (8, 16), (18, 40)),
-    "J6": ((32, 64), (6, 14), (12, 36)),
-    "J7": ((36, 72), (8, 16), (14, 42)),
-    "J8": ((30, 62), (6, 14), (12, 36)),
+    "J1": ((44, 72), (8, 14), (18, 38)),
+    "J2": ((48, 76), (8, 16), (20, 40)),
+    "J3": ((50, 76), (8, 16), (20, 38)),
+    "J4": ((44, 70), (8, 14), (18, 36)),
+    "J5": ((52, 78), (10, 16), (22, 38)),
+    "J6": ((46, 72), (8, 14), (18, 38)),
+    "J7": ((48, 74), (8, 16), (20, 40)),
+    "J8": ((44, 72), (8, 14), (18, 38)),
 }
 
 # Program offsets (s) so the signals do not start in step.
@@ -371,7 +371,7 @@ def bundle(work: Path, seed: int, generator: str) -> None:
             "--net", str(work / "corridor.net.xml"),
             "--fcd", str(work / "fcd.xml.gz"),
             "--tls", str(work / "tls.xml"),
-            "--vehicle", vid,
+            "--vehicle-id", vid,
             "--name", f"corridor-{vid}",
             "--length", "4.8",
             "--seed", str(seed),
@@ -475,7 +475,10 @@ def bundle(work: Path, seed: int, generator: str) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("step", choices=["net", "demand", "simulate", "bundle", "fixtures", "all"])
-    ap.add_argument("--work", type=Path, default=REPO / "out" / "sumo")
+    ap.add_argument("--work", type=Path, default=None,
+                    help="work directory (default out/sumo, out/sumo-fixture for fixtures)")
+    ap.add_argument("--dest", type=Path, default=REPO / "tests" / "fixtures" / "sumo",
+                    help="where the fixtures step writes mini.*")
     ap.add_argument("--seed", type=int, default=20261213)
     ap.add_argument("--end", type=float, default=3600.0, help="simulation end, s")
     ap.add_argument("--leads", type=int, default=40, help="candidate lead vehicles")
@@ -483,15 +486,16 @@ def main() -> None:
     ap.add_argument("--side-vph", type=float, default=130.0)
     ap.add_argument("--turn-vph", type=float, default=30.0)
     a = ap.parse_args()
-    generator = "python3 tools/sumo/pipeline.py " + " ".join(sys.argv[1:])
+    generator = (f"python3 tools/sumo/pipeline.py all --seed {a.seed} --end {a.end:g} --leads {a.leads} "
+                 f"--main-vph {a.main_vph:g} --side-vph {a.side_vph:g} --turn-vph {a.turn_vph:g}")
     check_sumo_version()
     if a.step == "fixtures":
-        work = REPO / "out" / "sumo-fixture"
+        work = a.work or REPO / "out" / "sumo-fixture"
         signals = build_net(work, FIXTURE_NODES)
         leads = write_demand(work, signals, a.seed, 700.0, 4, 700.0, 150.0, 40.0, warm=150.0, margin=300.0)
         # fixture leads depart early so the run stays short
         simulate(work, leads, a.seed, 700.0)
-        dest = REPO / "tests" / "fixtures" / "sumo"
+        dest = a.dest
         dest.mkdir(parents=True, exist_ok=True)
         shutil.copy(work / "corridor.net.xml", dest / "mini.net.xml")
         shutil.copy(work / "fcd.xml.gz", dest / "mini.fcd.xml.gz")
@@ -503,7 +507,7 @@ def main() -> None:
             + ", ".join(leads) + ".\n"
         )
         return
-    work = a.work
+    work = a.work or REPO / "out" / "sumo"
     if a.step in ("net", "all"):
         signals = build_net(work, MAIN_NODES)
         (work / "signals.json").write_text(json.dumps(signals))
