@@ -6,8 +6,8 @@ use ecodrive::models::Plant;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::scenario::Scenario;
 use ecodrive::study::sweep::{
-    merge, read_dir, run_specs, write_dir, Grid, Manifest, Shard, SweepOptions, SweepRun, Table,
-    MANIFEST_FORMAT,
+    merge, read_dir, run_specs, write_dir, Cell, Grid, Manifest, Shard, SweepOptions, SweepRun,
+    Table, MANIFEST_FORMAT,
 };
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -57,6 +57,57 @@ fn manifest(g: &Grid, shard: Shard, t: &Table) -> Manifest {
         run_indices: g.shard(shard).iter().map(|s| s.index).collect(),
         wall_s: 0.0,
         threads: 1,
+    }
+}
+
+/// The Parquet file holds the table: same columns, rows and values.
+fn check_parquet(path: &std::path::Path, t: &Table) {
+    use arrow_array::{Array, Float64Array, StringArray, UInt64Array};
+    use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+    let f = std::fs::File::open(path).unwrap();
+    let reader = ParquetRecordBatchReaderBuilder::try_new(f)
+        .unwrap()
+        .build()
+        .unwrap();
+    let batches: Vec<_> = reader.map(Result::unwrap).collect();
+    let rows: usize = batches.iter().map(|b| b.num_rows()).sum();
+    assert_eq!(rows, t.rows.len());
+    let b = &batches[0];
+    let names: Vec<String> = b
+        .schema()
+        .fields()
+        .iter()
+        .map(|f| f.name().clone())
+        .collect();
+    assert_eq!(names, t.columns);
+    let seed = b
+        .column(b.schema().index_of("seed").unwrap())
+        .as_any()
+        .downcast_ref::<UInt64Array>()
+        .unwrap()
+        .clone();
+    let r_soc = b
+        .column(b.schema().index_of("r_soc_pct").unwrap())
+        .as_any()
+        .downcast_ref::<Float64Array>()
+        .unwrap()
+        .clone();
+    let noise = b
+        .column(b.schema().index_of("noise").unwrap())
+        .as_any()
+        .downcast_ref::<StringArray>()
+        .unwrap()
+        .clone();
+    let (si, ri, ni) = (
+        t.col("seed").unwrap(),
+        t.col("r_soc_pct").unwrap(),
+        t.col("noise").unwrap(),
+    );
+    for (k, row) in t.rows.iter().enumerate().take(b.num_rows()) {
+        assert_eq!(row[si], Cell::U(seed.value(k)));
+        assert_eq!(row[ri].as_f64(), r_soc.value(k));
+        assert_eq!(row[ni].to_text(), noise.value(k));
+        assert!(!seed.is_null(k));
     }
 }
 
@@ -165,7 +216,7 @@ fn results_do_not_depend_on_threads_or_shards() {
         let t = Table::from_runs(&go(2, shard));
         let d = dir.path().join(format!("shard-{i}"));
         write_dir(&d, &t, &manifest(&g, shard, &t)).unwrap();
-        assert!(d.join("sweep.parquet").is_file());
+        check_parquet(&d.join("sweep.parquet"), &t);
         parts.push(read_dir(&d).unwrap());
     }
     let (m, merged) = merge(&parts).unwrap();
