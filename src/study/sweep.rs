@@ -55,12 +55,12 @@ pub const TIMING_COLUMNS: [&str; 5] = [
 #[derive(Debug, thiserror::Error)]
 pub enum SweepError {
     /// Reading or writing a file failed.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file.
         path: PathBuf,
-        /// The cause.
-        source: std::io::Error,
+        /// The cause (in the message, not chained).
+        error: std::io::Error,
     },
     /// The grid file is not valid TOML for a grid.
     #[error("{path}: {message}")]
@@ -111,9 +111,9 @@ pub enum SweepError {
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> SweepError + '_ {
-    move |source| SweepError::Io {
+    move |error| SweepError::Io {
         path: path.to_path_buf(),
-        source,
+        error,
     }
 }
 
