@@ -42,6 +42,11 @@ pub struct SolveOptions {
     pub ipm: Options,
     /// Maximum refinement rounds of the same-sign pattern.
     pub refine_rounds: usize,
+    /// Warm starts also solve the relaxed problem first (from the shifted
+    /// plan) and take the sign pattern from it; otherwise the pattern comes
+    /// from the shifted plan directly (fewer iterations when it is right,
+    /// many more when a new traction/regeneration switch enters the horizon).
+    pub warm_relaxed_first: bool,
     /// Refinement rounds when warm-started (MPC): the next update continues
     /// the search from the carried-over pattern.
     pub warm_refine_rounds: usize,
@@ -56,6 +61,7 @@ impl Default for SolveOptions {
         Self {
             ipm: Options::default(),
             refine_rounds: 4,
+            warm_relaxed_first: true,
             warm_refine_rounds: 1,
             max_single_flips: 2,
             max_time_s: 10.0,
@@ -317,13 +323,14 @@ fn warm_from(r: &SolveResult, mu: f64) -> WarmStart {
 ///
 /// A candidate must promise a first-order gain `push·Δ` (Δ = the largest
 /// torque move one stage allows, `torque_rate_max·dt`) of at least
-/// `min_gain` (the objective tolerance); the push is returned as strength.
+/// `min_gain` (the objective tolerance); returned as (stage, push, both
+/// torques at zero), strongest first.
 fn flip_candidates(
     r: &SolveResult,
     pattern: &[SignPattern],
     delta: f64,
     min_gain: f64,
-) -> Vec<(usize, f64)> {
+) -> Vec<(usize, f64, bool)> {
     let mut out = Vec::new();
     let thr = (min_gain / delta.max(1e-12)).max(1e-9);
     let zero = 1e-5;
@@ -338,13 +345,13 @@ fn flip_candidates(
         };
         let both_zero = tf.abs() <= zero && tr.abs() <= zero;
         if both_zero && pf.max(pr) > thr {
-            out.push((k, pf.max(pr)));
+            out.push((k, pf.max(pr), true));
             continue;
         }
         let boundary = (k > 0 && pattern[k - 1] != *p) || (k + 1 < n && pattern[k + 1] != *p);
         let pinned_push = (tf.abs() <= zero && pf > thr) || (tr.abs() <= zero && pr > thr);
         if boundary && pinned_push {
-            out.push((k, pf.max(pr)));
+            out.push((k, pf.max(pr), false));
         }
     }
     out.sort_by(|a, b| b.1.total_cmp(&a.1));
@@ -404,7 +411,13 @@ pub fn solve_instance_with(
                 z_hi: Some(pd.z_hi.clone()),
                 mu: Some(1e-5),
             };
-            if inst.options.same_sign_torques {
+            if inst.options.same_sign_torques && opts.warm_relaxed_first {
+                let relaxed = runner.run(&free, &start);
+                let pattern = pattern_from(&relaxed.w, None, n);
+                let mut ws = warm_from(&relaxed, 1e-6);
+                project(&mut ws.w, &pattern);
+                (runner.run(&pattern, &ws), pattern)
+            } else if inst.options.same_sign_torques {
                 let pattern = pattern_from(&pd.w, Some((&pd.z_lo, &pd.z_hi)), n);
                 let mut start = start;
                 project(&mut start.w, &pattern);
@@ -455,9 +468,11 @@ pub fn solve_instance_with(
             // trial sets: all non-adjacent candidates (strongest first), then
             // single candidates
             let mut trials: Vec<Vec<usize>> = Vec::new();
-            let mut set: Vec<usize> = Vec::new();
-            for &(k, _) in &flips {
-                if !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
+            // both-zero stages flip together (a run of them is one event);
+            // switch-point moves only where no neighbour moves too
+            let mut set: Vec<usize> = flips.iter().filter(|c| c.2).map(|c| c.0).collect();
+            for &(k, _, both) in &flips {
+                if !both && !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
                     set.push(k);
                 }
             }
@@ -467,7 +482,7 @@ pub fn solve_instance_with(
             } else {
                 opts.max_single_flips
             };
-            for &(k, _) in flips.iter().take(singles) {
+            for &(k, _, _) in flips.iter().take(singles) {
                 if trials.iter().all(|t| t != &vec![k]) {
                     trials.push(vec![k]);
                 }
