@@ -19,7 +19,7 @@ pub mod windows;
 use crate::config::VehicleConfig;
 use crate::models::drivetrain::Surrogates;
 use crate::models::{Plant, PlantInput};
-use crate::ocp::solve::{shift, solve_instance, PrimalDual, SolveOptions};
+use crate::ocp::solve::{shift_for, solve_instance_with, OcpWorkspace, PrimalDual, SolveOptions};
 use crate::ocp::OcpInstance;
 use crate::scenario::Scenario;
 use build::{build_instance, Measured};
@@ -127,6 +127,7 @@ pub struct Mpc<'a> {
     surrogates: &'a Surrogates,
     opts: MpcOptions,
     warm: Option<PrimalDual>,
+    ws: OcpWorkspace,
     plan: Option<Plan>,
     /// Positions of the last successful plan: (its time s, d_k m).
     plan_positions: Option<(f64, Vec<f64>)>,
@@ -150,6 +151,7 @@ impl<'a> Mpc<'a> {
             surrogates,
             opts,
             warm: None,
+            ws: OcpWorkspace::default(),
             plan: None,
             plan_positions: None,
             last_choice: None,
@@ -270,7 +272,7 @@ impl<'a> Mpc<'a> {
         let t0 = Instant::now();
         let c = &self.cfg.controller;
         let shift_steps = (c.update_interval_s / c.dt_s).round() as usize;
-        let warm = self.warm.as_ref().map(|pd| shift(pd, shift_steps));
+        let prev = self.warm.take();
         let inject = self.opts.inject_failures.contains(&self.updates);
         self.updates += 1;
         let mut best: Option<(f64, String, crate::ocp::solve::OcpResult, OcpInstance)> = None;
@@ -293,13 +295,16 @@ impl<'a> Mpc<'a> {
         for (i, (label, inst)) in cands.into_iter().enumerate() {
             n_cand += 1;
             let opts = if i == 0 { &self.opts.solve } else { &secondary };
-            let mut res = solve_instance(&inst, opts, warm.as_ref());
+            // The previous solution shifted by the update interval, its tail
+            // re-simulated with this instance's dynamics.
+            let warm = prev.as_ref().map(|pd| shift_for(&inst, pd, shift_steps));
+            let mut res = solve_instance_with(&mut self.ws, &inst, opts, warm.as_ref());
             // The warm start carries the previous plan's torque sign pattern;
             // for a different window (stop instead of go) it can be the wrong
             // quadrant. A warm solve that fails is retried cold.
             if warm.is_some() && !res.status.is_success() && res.max_violation > FEASIBILITY_TOL {
                 iterations += res.iterations;
-                res = solve_instance(&inst, opts, None);
+                res = solve_instance_with(&mut self.ws, &inst, opts, None);
             }
             iterations += res.iterations;
             last_status = res.status.as_str().to_string();
