@@ -12,6 +12,9 @@ use std::process::ExitCode;
 /// Arguments of `ecodrive run`.
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
+    /// Preset.
+    #[command(flatten)]
+    pub preset: super::PresetArg,
     /// Built-in scenario name (see `ecodrive scenario list`) or scenario file.
     #[arg(long, default_value = "analog-11084")]
     pub scenario: String,
@@ -81,6 +84,12 @@ pub fn write_outputs(dir: &Path, res: &SimResult, s: &Summary) -> anyhow::Result
     let sj = dir.join("summary.json");
     std::fs::write(&sj, serde_json::to_string_pretty(s)?)
         .with_context(|| format!("writing {}", sj.display()))?;
+    let cj = dir.join("crossings.csv");
+    let mut w = csv::Writer::from_path(&cj)?;
+    for c in &res.crossings {
+        w.serialize(c)?;
+    }
+    w.flush()?;
     let uj = dir.join("updates.csv");
     let mut w = csv::Writer::from_path(&uj)?;
     for u in &res.updates {

@@ -22,6 +22,9 @@ use std::time::Instant;
 #[derive(Debug, clap::Args)]
 #[command(args_conflicts_with_subcommands = true)]
 pub struct SweepArgs {
+    /// Preset.
+    #[command(flatten)]
+    pub preset: super::PresetArg,
     /// `merge`: combine shard outputs.
     #[command(subcommand)]
     pub cmd: Option<SweepCmd>,

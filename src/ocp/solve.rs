@@ -1,5 +1,6 @@
 //! Solving an instance: initial guess, the same-sign strategy, warm starts
 //! and the `ecodrive-ocp-solution/1` document.
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use super::instance::{OcpInstance, Trajectory};
 use super::problem::{EcoOcp, SignPattern, BRAKE_UNIT, TORQUE_UNIT};
@@ -41,6 +42,11 @@ pub struct SolveOptions {
     pub ipm: Options,
     /// Maximum refinement rounds of the same-sign pattern.
     pub refine_rounds: usize,
+    /// Warm starts also solve the relaxed problem first (from the shifted
+    /// plan) and take the sign pattern from it; otherwise the pattern comes
+    /// from the shifted plan directly (fewer iterations when it is right,
+    /// many more when a new traction/regeneration switch enters the horizon).
+    pub warm_relaxed_first: bool,
     /// Refinement rounds when warm-started (MPC): the next update continues
     /// the search from the carried-over pattern.
     pub warm_refine_rounds: usize,
@@ -55,6 +61,7 @@ impl Default for SolveOptions {
         Self {
             ipm: Options::default(),
             refine_rounds: 4,
+            warm_relaxed_first: true,
             warm_refine_rounds: 1,
             max_single_flips: 2,
             max_time_s: 10.0,
@@ -216,14 +223,13 @@ pub fn to_trajectory(inst: &OcpInstance, w: &[Vec<f64>]) -> Trajectory {
     t
 }
 
+/// Lower- and upper-side row multipliers of every stage.
+type RowMultipliers<'a> = (&'a [Vec<f64>], &'a [Vec<f64>]);
+
 /// Sign pattern from a primal(–dual) point: the quadrant of the total
 /// torque; for stages whose torques both sit at zero, the side the sign-row
 /// multipliers push towards (if known).
-fn pattern_from(
-    w: &[Vec<f64>],
-    z: Option<(&[Vec<f64>], &[Vec<f64>])>,
-    n: usize,
-) -> Vec<SignPattern> {
+fn pattern_from(w: &[Vec<f64>], z: Option<RowMultipliers>, n: usize) -> Vec<SignPattern> {
     (0..n)
         .map(|k| {
             let (tf, tr) = (w[k][5], w[k][6]);
@@ -317,13 +323,14 @@ fn warm_from(r: &SolveResult, mu: f64) -> WarmStart {
 ///
 /// A candidate must promise a first-order gain `push·Δ` (Δ = the largest
 /// torque move one stage allows, `torque_rate_max·dt`) of at least
-/// `min_gain` (the objective tolerance); the push is returned as strength.
+/// `min_gain` (the objective tolerance); returned as (stage, push, both
+/// torques at zero), strongest first.
 fn flip_candidates(
     r: &SolveResult,
     pattern: &[SignPattern],
     delta: f64,
     min_gain: f64,
-) -> Vec<(usize, f64)> {
+) -> Vec<(usize, f64, bool)> {
     let mut out = Vec::new();
     let thr = (min_gain / delta.max(1e-12)).max(1e-9);
     let zero = 1e-5;
@@ -338,13 +345,13 @@ fn flip_candidates(
         };
         let both_zero = tf.abs() <= zero && tr.abs() <= zero;
         if both_zero && pf.max(pr) > thr {
-            out.push((k, pf.max(pr)));
+            out.push((k, pf.max(pr), true));
             continue;
         }
         let boundary = (k > 0 && pattern[k - 1] != *p) || (k + 1 < n && pattern[k + 1] != *p);
         let pinned_push = (tf.abs() <= zero && pf > thr) || (tr.abs() <= zero && pr > thr);
         if boundary && pinned_push {
-            out.push((k, pf.max(pr)));
+            out.push((k, pf.max(pr), false));
         }
     }
     out.sort_by(|a, b| b.1.total_cmp(&a.1));
@@ -402,9 +409,15 @@ pub fn solve_instance_with(
                 lam: Some(pd.lam.clone()),
                 z_lo: Some(pd.z_lo.clone()),
                 z_hi: Some(pd.z_hi.clone()),
-                mu: Some(1e-4),
+                mu: Some(1e-5),
             };
-            if inst.options.same_sign_torques {
+            if inst.options.same_sign_torques && opts.warm_relaxed_first {
+                let relaxed = runner.run(&free, &start);
+                let pattern = pattern_from(&relaxed.w, None, n);
+                let mut ws = warm_from(&relaxed, 1e-6);
+                project(&mut ws.w, &pattern);
+                (runner.run(&pattern, &ws), pattern)
+            } else if inst.options.same_sign_torques {
                 let pattern = pattern_from(&pd.w, Some((&pd.z_lo, &pd.z_hi)), n);
                 let mut start = start;
                 project(&mut start.w, &pattern);
@@ -421,7 +434,7 @@ pub fn solve_instance_with(
             let relaxed = runner.run(&free, &start);
             if inst.options.same_sign_torques {
                 let pattern = pattern_from(&relaxed.w, None, n);
-                let mut ws = warm_from(&relaxed, 1e-4);
+                let mut ws = warm_from(&relaxed, 1e-6);
                 project(&mut ws.w, &pattern);
                 let r = runner.run(&pattern, &ws);
                 (r, pattern)
@@ -455,14 +468,21 @@ pub fn solve_instance_with(
             // trial sets: all non-adjacent candidates (strongest first), then
             // single candidates
             let mut trials: Vec<Vec<usize>> = Vec::new();
-            let mut set: Vec<usize> = Vec::new();
-            for &(k, _) in &flips {
-                if !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
+            // both-zero stages flip together (a run of them is one event);
+            // switch-point moves only where no neighbour moves too
+            let mut set: Vec<usize> = flips.iter().filter(|c| c.2).map(|c| c.0).collect();
+            for &(k, _, both) in &flips {
+                if !both && !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
                     set.push(k);
                 }
             }
             trials.push(set);
-            for &(k, _) in flips.iter().take(opts.max_single_flips) {
+            let singles = if warm.is_some() {
+                0
+            } else {
+                opts.max_single_flips
+            };
+            for &(k, _, _) in flips.iter().take(singles) {
                 if trials.iter().all(|t| t != &vec![k]) {
                     trials.push(vec![k]);
                 }
@@ -480,7 +500,7 @@ pub fn solve_instance_with(
                         SignPattern::Free => SignPattern::Free,
                     };
                 }
-                let ws = warm_from(&res, 1e-5);
+                let ws = warm_from(&res, 1e-7);
                 let r2 = runner.run(&p2, &ws);
                 let significant =
                     r2.objective < res.objective - 1e-8 * res.objective.abs().max(1.0);
