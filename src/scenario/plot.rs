@@ -7,18 +7,7 @@ use crate::report::{init_fonts, PlotError};
 use plotters::prelude::*;
 use std::path::Path;
 
-const SIG_GREEN: RGBColor = RGBColor(0, 160, 60);
-const SIG_YELLOW: RGBColor = RGBColor(240, 180, 0);
-const SIG_RED: RGBColor = RGBColor(210, 30, 30);
-const LEAD: RGBColor = RGBColor(20, 60, 200);
-
-fn color(s: SignalState) -> RGBColor {
-    match s {
-        SignalState::Green => SIG_GREEN,
-        SignalState::Yellow => SIG_YELLOW,
-        SignalState::Red => SIG_RED,
-    }
-}
+use crate::report::run_plots::{signal_color as color, LEAD};
 
 /// Draw the scenario figure (1400 × 1000 px PNG) to `path`.
 pub fn plot(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
