@@ -6,6 +6,7 @@ use super::{init_fonts, PlotError};
 use crate::models::Plant;
 use crate::scenario::{Scenario, SignalState};
 use crate::sim::SimResult;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -110,6 +111,41 @@ pub fn line_panel(
     Ok(())
 }
 
+/// Draw each signal's green/yellow/red intervals as bars of half-height
+/// `h` (m) at its stop line, up to `t_max` (s), with one legend entry per
+/// state (none when the scenario has no signals).
+pub fn draw_signal_bars(
+    ch: &mut ChartContext<'_, BitMapBackend<'_>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    sc: &Scenario,
+    t_max: f64,
+    h: f64,
+    path: &Path,
+) -> Result<(), PlotError> {
+    for state in [SignalState::Green, SignalState::Yellow, SignalState::Red] {
+        let c = signal_color(state);
+        let bars = sc.signals.iter().flat_map(|s| {
+            s.intervals
+                .iter()
+                .filter(move |iv| iv.state == state && iv.end_s > 0.0 && iv.start_s < t_max)
+                .map(move |iv| {
+                    Rectangle::new(
+                        [
+                            (iv.start_s.max(0.0), s.stop_line_m - h),
+                            (iv.end_s.min(t_max), s.stop_line_m + h),
+                        ],
+                        c.filled(),
+                    )
+                })
+        });
+        let a = ch.draw_series(bars).map_err(|e| PlotError::new(path, e))?;
+        if !sc.signals.is_empty() {
+            a.label(format!("signal {}", state.as_str()))
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], c.filled()));
+        }
+    }
+    Ok(())
+}
+
 fn time_space(sc: &Scenario, res: &SimResult, path: &Path) -> Result<(), PlotError> {
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
     let root = BitMapBackend::new(path, (1400, 800)).into_drawing_area();
@@ -148,28 +184,7 @@ fn time_space(sc: &Scenario, res: &SimResult, path: &Path) -> Result<(), PlotErr
         .draw()
         .map_err(|e| err(&e))?;
     let h = 0.005 * (hi - lo + 2.0 * pad);
-    for state in [SignalState::Green, SignalState::Yellow, SignalState::Red] {
-        let c = signal_color(state);
-        let bars = sc.signals.iter().flat_map(|s| {
-            s.intervals
-                .iter()
-                .filter(move |iv| iv.state == state && iv.end_s > 0.0 && iv.start_s < t_max)
-                .map(move |iv| {
-                    Rectangle::new(
-                        [
-                            (iv.start_s.max(0.0), s.stop_line_m - h),
-                            (iv.end_s.min(t_max), s.stop_line_m + h),
-                        ],
-                        c.filled(),
-                    )
-                })
-        });
-        let a = ch.draw_series(bars).map_err(|e| err(&e))?;
-        if !sc.signals.is_empty() {
-            a.label(format!("signal {}", state.as_str()))
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], c.filled()));
-        }
-    }
+    draw_signal_bars(&mut ch, sc, t_max, h, path)?;
     ch.draw_series(LineSeries::new(
         res.steps.iter().map(|s| (s.t_s, s.lead_rear_m)),
         LEAD.stroke_width(2),

@@ -2,12 +2,12 @@
 //! signal state drawn as coloured bars at each stop line, and the speed
 //! profile with the speed limit at the lead's position.
 
-use super::{Scenario, SignalState};
+use super::Scenario;
 use crate::report::{init_fonts, PlotError};
 use plotters::prelude::*;
 use std::path::Path;
 
-use crate::report::run_plots::{signal_color as color, LEAD};
+use crate::report::run_plots::LEAD;
 
 /// Draw the scenario figure (1400 × 1000 px PNG) to `path`.
 pub fn plot(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
@@ -82,28 +82,7 @@ pub fn plot(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
         .draw()
         .map_err(|e| err(&e))?;
     let h = 0.006 * (yhi - ylo);
-    for state in [SignalState::Green, SignalState::Yellow, SignalState::Red] {
-        let c = color(state);
-        let bars = sc.signals.iter().flat_map(|s| {
-            s.intervals
-                .iter()
-                .filter(move |iv| iv.state == state && iv.end_s > 0.0 && iv.start_s < t_max)
-                .map(move |iv| {
-                    Rectangle::new(
-                        [
-                            (iv.start_s.max(0.0), s.stop_line_m - h),
-                            (iv.end_s.min(t_max), s.stop_line_m + h),
-                        ],
-                        c.filled(),
-                    )
-                })
-        });
-        let anno = ch.draw_series(bars).map_err(|e| err(&e))?;
-        if !sc.signals.is_empty() {
-            anno.label(format!("signal {}", state.as_str()))
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 24, y + 5)], c.filled()));
-        }
-    }
+    crate::report::run_plots::draw_signal_bars(&mut ch, sc, t_max, h, path)?;
     ch.draw_series(LineSeries::new(
         sc.lead.iter().map(|s| (s.t, s.d)),
         LEAD.stroke_width(2),
