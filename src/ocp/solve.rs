@@ -289,14 +289,23 @@ pub fn forced_sign(inst: &OcpInstance, k: usize) -> Option<SignPattern> {
     sign_of(inst.initial.t_front).or_else(|| sign_of(inst.initial.t_rear))
 }
 
-/// Project the torques of stage variables onto a sign pattern.
+/// Project the torques of stage variables onto a sign pattern. The
+/// previous-torque states of the next stage (`x_{k+1}.T_prev = u_k.T`, an
+/// exact dynamics row) follow the projected torques, so the projection
+/// leaves no residual in those rows.
 fn project(w: &mut [Vec<f64>], pattern: &[SignPattern]) {
     for (k, p) in pattern.iter().enumerate() {
-        for j in [5, 6] {
-            match p {
-                SignPattern::Positive => w[k][j] = w[k][j].max(0.0),
-                SignPattern::Negative => w[k][j] = w[k][j].min(0.0),
-                SignPattern::Free => {}
+        for (j, jp) in [(5, 3), (6, 4)] {
+            let t = match p {
+                SignPattern::Positive => w[k][j].max(0.0),
+                SignPattern::Negative => w[k][j].min(0.0),
+                SignPattern::Free => continue,
+            };
+            w[k][j] = t;
+            if let Some(next) = w.get_mut(k + 1) {
+                if next.len() > jp {
+                    next[jp] = t;
+                }
             }
         }
     }

@@ -34,6 +34,9 @@ struct Stage {
     side_bound: Vec<f64>,
     s: Vec<f64>,
     z: Vec<f64>,
+    /// Sides whose multiplier the warm start did not give (a row that had
+    /// no finite bound in the solve the warm start comes from).
+    z_unknown: Vec<bool>,
     st: Vec<f64>,
     ds: Vec<f64>,
     dz: Vec<f64>,
@@ -181,6 +184,7 @@ impl Solver {
                     side_bound: Vec::with_capacity(2 * d.ng),
                     s: Vec::with_capacity(2 * d.ng),
                     z: Vec::with_capacity(2 * d.ng),
+                    z_unknown: Vec::with_capacity(2 * d.ng),
                     st: Vec::with_capacity(2 * d.ng),
                     ds: Vec::with_capacity(2 * d.ng),
                     dz: Vec::with_capacity(2 * d.ng),
@@ -413,56 +417,16 @@ impl Solver {
             let (head, tail) = self.st.split_at_mut(k + 1);
             let s = &mut head[k];
             let (nx, n) = (s.nx, s.n);
-            let d = &s.der;
             let r = &mut r[..n];
-            r.copy_from_slice(&d.grad);
+            stage_dual_residual(s, tail.first(), k == 0, r);
+            let d = &s.der;
             if k < self.nn {
                 let ln = &tail[0].lam;
-                for i in 0..s.nx1 {
-                    let l = ln[i];
-                    if l == 0.0 {
-                        continue;
-                    }
-                    for (rj, fj) in r.iter_mut().zip(&d.fjac[i * n..(i + 1) * n]) {
-                        *rj += fj * l;
-                    }
-                }
                 for i in 0..s.nx1 {
                     primal = primal.max((d.val.f[i] - tail[0].w[i]).abs());
                     sum_mult += ln[i].abs();
                     cnt_mult += 1;
                 }
-            }
-            if k >= 1 {
-                for j in 0..nx {
-                    r[j] -= s.lam[j];
-                }
-            }
-            // r += Jᵀ·(−σ z), per column in side order (lower side before
-            // the upper side of a row; a missing side contributes an exact
-            // zero, and r is never −0, so adding it changes nothing)
-            let (mlo, mhi) = (&mut s.row_mlo[..], &mut s.row_mhi[..]);
-            mlo.iter_mut().for_each(|v| *v = 0.0);
-            mhi.iter_mut().for_each(|v| *v = 0.0);
-            for ((&i, &sg), &z) in s.side_row.iter().zip(&s.side_sign).zip(&s.z) {
-                if sg > 0.0 {
-                    mlo[i] = -sg * z;
-                } else {
-                    mhi[i] = -sg * z;
-                }
-            }
-            let (mlo, mhi) = (&s.row_mlo[..], &s.row_mhi[..]);
-            let gj = &d.gjac;
-            let sp = &s.sp;
-            for (c, rc) in r.iter_mut().enumerate() {
-                let (a, b) = (sp.c_ptr[c] as usize, sp.c_ptr[c + 1] as usize);
-                let mut acc = *rc;
-                for &(g, i) in &sp.c_ent[a..b] {
-                    let (jg, i) = (gj[g as usize], i as usize);
-                    acc += jg * mlo[i];
-                    acc += jg * mhi[i];
-                }
-                *rc = acc;
             }
             let m = s.z.len();
             let (rows, sg, bd, sl, zz, hv) = (
@@ -499,6 +463,41 @@ impl Solver {
             cmin,
             sd,
             sc,
+        }
+    }
+
+    /// Multipliers of the sides a warm start did not know (`z_unknown`, a
+    /// row that gained a finite bound since the solve the warm start comes
+    /// from, such as a sign row of the fixed-pattern phase): `z = c̄/s`, with
+    /// c̄ the average complementarity `s·z` of the known sides, so that the
+    /// new side starts on the same level of the central path as the rest.
+    /// The barrier centre μ/s of the new (smaller) μ is far below the force
+    /// that holds a projected variable at its new bound: the first Newton
+    /// steps then run back across it with step lengths of 0.1
+    /// (docs/SOLVER.md §5).
+    fn init_unknown_multipliers(&mut self) {
+        let (mut sum, mut cnt) = (0.0, 0usize);
+        for st in &self.st {
+            for j in 0..st.z.len() {
+                if !st.z_unknown[j] {
+                    sum += st.s[j] * st.z[j];
+                    cnt += 1;
+                }
+            }
+        }
+        if cnt == 0 {
+            return;
+        }
+        let avg = sum / cnt as f64;
+        if !avg.is_finite() {
+            return;
+        }
+        for st in self.st.iter_mut() {
+            for j in 0..st.z.len() {
+                if st.z_unknown[j] {
+                    st.z[j] = (avg / st.s[j]).max(st.z[j]);
+                }
+            }
         }
     }
 
@@ -943,6 +942,8 @@ impl Solver {
                 }
             }
             let m = s.side_row.len();
+            s.z_unknown.clear();
+            s.z_unknown.resize(m, false);
             for v in [
                 &mut s.s, &mut s.z, &mut s.st, &mut s.ds, &mut s.dz, &mut s.hv, &mut s.sig,
                 &mut s.mus,
@@ -1033,8 +1034,9 @@ impl Solver {
                         .and_then(|z| z.get(i))
                         .copied()
                 };
+                s.z_unknown[j] = warm && !given.is_some_and(|z| z.is_finite() && z > 0.0);
                 s.z[j] = match given {
-                    Some(z) if warm && z.is_finite() => {
+                    Some(z) if warm && z.is_finite() && z > 0.0 => {
                         let z = (z * sc).max(1e-2 * mu / s.s[j]).max(1e-14);
                         if reset {
                             // keep the warm multipliers' pattern, but
@@ -1048,6 +1050,9 @@ impl Solver {
                     _ => mu / s.s[j],
                 };
             }
+        }
+        if warm {
+            self.init_unknown_multipliers();
         }
         if warm && opts.warm_mu_from_complementarity {
             // μ₀ no smaller than the warm point's average complementarity
@@ -1363,6 +1368,57 @@ impl Solver {
             z_hi,
             solve_time_s: t0.elapsed().as_secs_f64(),
         }
+    }
+}
+
+/// The dual residual of stage `s` (`next`: the following stage, if any;
+/// `first`: stage 0, whose state is fixed and has no `λ_0`):
+/// `r = ∇l + Fᵀλ_{k+1} − λ_k − Jᵀ(σ z)` in internal (scaled) units.
+fn stage_dual_residual(s: &mut Stage, next: Option<&Stage>, first: bool, r: &mut [f64]) {
+    let (nx, n) = (s.nx, s.n);
+    let d = &s.der;
+    r.copy_from_slice(&d.grad);
+    if let Some(t) = next {
+        for i in 0..s.nx1 {
+            let l = t.lam[i];
+            if l == 0.0 {
+                continue;
+            }
+            for (rj, fj) in r.iter_mut().zip(&d.fjac[i * n..(i + 1) * n]) {
+                *rj += fj * l;
+            }
+        }
+    }
+    if !first {
+        for j in 0..nx {
+            r[j] -= s.lam[j];
+        }
+    }
+    // r += Jᵀ·(−σ z), per column in side order (lower side before the
+    // upper side of a row; a missing side contributes an exact zero, and r
+    // is never −0, so adding it changes nothing)
+    let (mlo, mhi) = (&mut s.row_mlo[..], &mut s.row_mhi[..]);
+    mlo.iter_mut().for_each(|v| *v = 0.0);
+    mhi.iter_mut().for_each(|v| *v = 0.0);
+    for ((&i, &sg), &z) in s.side_row.iter().zip(&s.side_sign).zip(&s.z) {
+        if sg > 0.0 {
+            mlo[i] = -sg * z;
+        } else {
+            mhi[i] = -sg * z;
+        }
+    }
+    let (mlo, mhi) = (&s.row_mlo[..], &s.row_mhi[..]);
+    let gj = &d.gjac;
+    let sp = &s.sp;
+    for (c, rc) in r.iter_mut().enumerate() {
+        let (a, b) = (sp.c_ptr[c] as usize, sp.c_ptr[c + 1] as usize);
+        let mut acc = *rc;
+        for &(g, i) in &sp.c_ent[a..b] {
+            let (jg, i) = (gj[g as usize], i as usize);
+            acc += jg * mlo[i];
+            acc += jg * mhi[i];
+        }
+        *rc = acc;
     }
 }
 
