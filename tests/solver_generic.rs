@@ -322,3 +322,58 @@ fn solver_infeasible_problem_reports_infeasible() {
     assert_eq!(r.status, Status::Infeasible);
     assert!(r.w.iter().flatten().all(|v| v.is_finite()));
 }
+
+#[test]
+fn solver_warm_start_with_rows_that_gain_a_bound() {
+    // The relaxed → fixed-pattern situation: a warm start from the solution
+    // of a problem without the acceleration bound (its multipliers are
+    // given as 0) on the problem with the bound active.
+    let free = DoubleInt {
+        amax: f64::INFINITY,
+        ..problem(0.0)
+    };
+    let relaxed = solver::solve(&free, &Options::default(), &WarmStart::default());
+    assert_eq!(relaxed.status, Status::Optimal);
+    let bounded = DoubleInt {
+        amax: 0.3,
+        ..problem(0.0)
+    };
+    // the bound cuts the relaxed solution
+    assert!(relaxed.w.iter().take(40).any(|w| w[2].abs() > 0.3 + 1e-3));
+    let cold = solver::solve(&bounded, &Options::default(), &WarmStart::default());
+    let mut w = relaxed.w.clone();
+    for wk in w.iter_mut().take(40) {
+        wk[2] = wk[2].clamp(-0.3, 0.3);
+    }
+    let warm = solver::solve(
+        &bounded,
+        &Options::default(),
+        &WarmStart {
+            w,
+            lam: Some(relaxed.lam.clone()),
+            z_lo: Some(relaxed.z_lo.clone()),
+            z_hi: Some(relaxed.z_hi.clone()),
+            mu: Some(1e-6),
+        },
+    );
+    assert_eq!(warm.status, Status::Optimal, "{warm:?}");
+    let (d, p, c) = kkt(&bounded, &warm);
+    assert!(
+        d < 1e-6 && p < 1e-8 && c < 1e-7,
+        "dual {d} primal {p} compl {c}"
+    );
+    assert!((warm.objective - cold.objective).abs() < 1e-7 * cold.objective.abs().max(1.0));
+    // with the new sides' multipliers at the barrier centre μ/s instead of
+    // the average complementarity this took 9 iterations against 12 cold
+    assert!(
+        warm.iterations <= cold.iterations / 2,
+        "warm {} cold {}",
+        warm.iterations,
+        cold.iterations
+    );
+    // the new sides carry the multipliers of the active bound
+    assert!(
+        warm.z_hi.iter().take(40).any(|z| z[2] > 1e-3)
+            || warm.z_lo.iter().take(40).any(|z| z[2] > 1e-3)
+    );
+}
