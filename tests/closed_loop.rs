@@ -321,3 +321,65 @@ fn hard_gap_repair_gives_the_least_violating_plan() {
     assert!(!repair_hard_gap(&mut far, &env));
     assert_eq!(far.car_following.gap_hard_min, Some(g));
 }
+
+#[test]
+fn skipping_updates_while_the_safety_layer_brakes_gives_the_same_run() {
+    // The lying prediction of the test above: the safety layer brakes and
+    // holds the brake behind the stopped lead for several updates.
+    let cfg = VehicleConfig::builtin().unwrap();
+    let (plant, sur) = setup(&cfg);
+    let sc = queue_scenario();
+    let mut opts = SimOptions {
+        predictor: Some(Arc::new(|sc: &Scenario, t: f64, _k: usize| {
+            let mut p = Prediction::ideal(sc, t, 150, 0.1);
+            let (d0, v0) = (p.rear_m[0], p.v_mps[0]);
+            for k in 0..p.rear_m.len() {
+                p.rear_m[k] = d0 + v0 * 0.1 * k as f64;
+                p.v_mps[k] = v0;
+            }
+            p
+        })),
+        ..SimOptions::default()
+    };
+    let skipped = run(&cfg, &plant, &sur, &sc, &opts);
+    opts.solve_during_safety = true;
+    let solved = run(&cfg, &plant, &sur, &sc, &opts);
+    assert!(skipped.updates_skipped_safety > 0, "no update was skipped");
+    assert_eq!(solved.updates_skipped_safety, 0);
+    assert_eq!(
+        skipped.updates.len() + skipped.updates_skipped_safety,
+        solved.updates.len()
+    );
+    assert_eq!(skipped.steps.len(), solved.steps.len());
+    for (a, b) in skipped.steps.iter().zip(&solved.steps) {
+        // everything the plant did is identical; only the planned torques
+        // of the braking steps (never applied) may differ
+        let applied = |s: &ecodrive::sim::StepRecord| {
+            [
+                s.t_s,
+                s.ego_d_m,
+                s.ego_v_mps,
+                s.ego_soc,
+                s.t_front_nm,
+                s.t_rear_nm,
+                s.brake_n,
+                s.p_bat_w,
+                s.gap_m,
+            ]
+        };
+        assert_eq!(applied(a), applied(b), "t = {}", a.t_s);
+        assert_eq!(a.safety, b.safety);
+        if !a.safety {
+            assert_eq!(a.t_front_plan_nm, b.t_front_plan_nm, "t = {}", a.t_s);
+            assert_eq!(a.source, b.source, "t = {}", a.t_s);
+        }
+    }
+    let (s1, s2) = (
+        summarize(&cfg, &plant, &sc, &skipped),
+        summarize(&cfg, &plant, &sc, &solved),
+    );
+    assert_eq!(s1.r_soc_pct, s2.r_soc_pct);
+    assert_eq!(s1.safety_steps, s2.safety_steps);
+    // the skipped updates are not counted (a braking-time update can fall back)
+    assert!(s1.fallbacks <= s2.fallbacks);
+}

@@ -186,6 +186,31 @@ impl<'a> Mpc<'a> {
         }
     }
 
+    /// Count an update that the closed loop skipped (the safety layer was
+    /// braking): keeps the update indices of `MpcOptions::inject_failures`
+    /// aligned with the schedule.
+    pub fn skip_update(&mut self) {
+        self.updates += 1;
+    }
+
+    /// Run update number `index` now (an update the closed loop skipped
+    /// and needs after all, [`crate::sim`]): the same as [`Mpc::update`]
+    /// with the update counter at `index` (for `inject_failures`).
+    pub fn replay_update(
+        &mut self,
+        index: usize,
+        sc: &Scenario,
+        t_s: f64,
+        x: &Measured,
+        pred: &Prediction,
+    ) -> (Plan, UpdateRecord) {
+        let now = self.updates;
+        self.updates = index;
+        let out = self.update(sc, t_s, x, pred);
+        self.updates = now;
+        out
+    }
+
     /// Forget the warm start and the plan (after a safety intervention).
     pub fn reset(&mut self) {
         self.warm = None;

@@ -93,6 +93,8 @@ pub struct Summary {
     pub safety_interventions: usize,
     /// Safety-layer steps.
     pub safety_steps: usize,
+    /// MPC updates skipped while the safety layer braked (not in `updates`).
+    pub updates_skipped_safety: usize,
     /// Steps whose inputs the plant clamped.
     pub clamped_steps: usize,
     /// Signals whose recorded timeline the run outlived (extended by
@@ -285,6 +287,7 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         fallbacks_car_following: law,
         safety_interventions: res.safety_events,
         safety_steps: res.safety_steps,
+        updates_skipped_safety: res.updates_skipped_safety,
         clamped_steps: res.clamped_steps,
         signals_extrapolated: res.extrapolated_signals.len(),
     }

@@ -72,6 +72,10 @@ pub struct SimOptions {
     /// Update indices whose OCP instances (all window candidates) are kept
     /// in [`SimResult::exported`].
     pub export_updates: Vec<usize>,
+    /// Solve the scheduled updates while the safety layer holds the brake
+    /// too (their plans are never applied; by default they are skipped,
+    /// which gives the same run — this switch exists to check that).
+    pub solve_during_safety: bool,
 }
 
 impl Default for SimOptions {
@@ -84,6 +88,7 @@ impl Default for SimOptions {
             max_extension_s: 240.0,
             predictor: None,
             export_updates: Vec::new(),
+            solve_during_safety: false,
         }
     }
 }
@@ -161,6 +166,9 @@ pub struct SimResult {
     pub safety_steps: usize,
     /// Safety interventions (episodes).
     pub safety_events: usize,
+    /// MPC updates skipped because the safety layer was braking (their
+    /// plans would not have been applied).
+    pub updates_skipped_safety: usize,
     /// Steps with inputs clamped by the plant.
     pub clamped_steps: usize,
     /// Exported OCP instances: (update index, candidate label, instance).
@@ -225,6 +233,12 @@ pub fn run(
     let (mut steps, mut updates, mut crossings) = (Vec::new(), Vec::new(), Vec::new());
     let (mut safety_steps, mut safety_events, mut clamped_steps) = (0, 0, 0);
     let mut in_safety = false;
+    let (mut update_index, mut skipped_safety) = (0usize, 0usize);
+    let mut last_skipped: Option<(f64, Measured, usize)> = None;
+    let predict = |sc: &Scenario, t: f64, index: usize| match &opts.predictor {
+        Some(p) => p(sc, t, index),
+        None => Prediction::ideal(sc, t, n, dt),
+    };
     let mut exported = Vec::new();
     let mut k = 0usize;
     let t_limit = trip + opts.max_extension_s;
@@ -233,30 +247,77 @@ pub fn run(
         if t > trip + 1e-9 && (x.d_m >= lead_end || t >= t_limit) {
             break;
         }
-        if force_update || k % update_every == 0 {
-            let pred = match &opts.predictor {
-                Some(p) => p(sc, t, updates.len()),
-                None => Prediction::ideal(sc, t, n, dt),
-            };
-            let meas = Measured {
-                d_m: x.d_m,
-                v_mps: x.v_mps,
-                soc: x.soc,
-                t_front_nm: tf_fb,
-                t_rear_nm: tr_fb,
-            };
-            if opts.export_updates.contains(&updates.len()) {
+        // Safety layer, decided from the measured state before the update
+        // (it does not depend on the plan). An episode that has begun holds
+        // the brake until the gap is back at `g_hard` (hysteresis):
+        // otherwise an ego stopped just inside the floor behind a queued
+        // lead would be released, re-planned towards the lead and caught
+        // again at every step.
+        let lead = lead_state(sc, t);
+        let lead_rear = lead.d - sc.lead_length_m;
+        let gap = lead_rear - x.d_m;
+        let triggered = opts.safety
+            && safety_triggered(
+                gap,
+                x.v_mps,
+                lead.v,
+                lead.a,
+                -c.a_min_mps2,
+                c.gap_hard_min_m,
+            );
+        let hold = opts.safety && in_safety && gap < c.gap_hard_min_m;
+        let safety = triggered || hold;
+        let meas = Measured {
+            d_m: x.d_m,
+            v_mps: x.v_mps,
+            soc: x.soc,
+            t_front_nm: tf_fb,
+            t_rear_nm: tr_fb,
+        };
+        let due = force_update || k % update_every == 0;
+        if due && safety && in_safety && !opts.solve_during_safety {
+            // An episode under way: the MPC was reset at the previous step,
+            // and a plan made now would not be applied and be forgotten at
+            // the next step. The update is skipped (counted; it keeps its
+            // index, so the later noise draws do not move) and remembered:
+            // if the brake releases before the next update, the plan this
+            // update would have made drives the release step, exactly as
+            // if it had been solved now (see below).
+            if opts.export_updates.contains(&update_index) {
+                let pred = predict(sc, t, update_index);
                 for (label, inst) in mpc.instances(sc, t, &meas, &pred) {
-                    exported.push((updates.len(), label, inst));
+                    exported.push((update_index, label, inst));
+                }
+            }
+            skipped_safety += 1;
+            last_skipped = Some((t, meas, update_index));
+            update_index += 1;
+            mpc.skip_update();
+            force_update = false;
+        } else if !due && in_safety && !safety {
+            if let Some((tu, meas_u, index)) = last_skipped.take() {
+                let pred = predict(sc, tu, index);
+                let (p, rec) = mpc.replay_update(index, sc, tu, &meas_u, &pred);
+                plan = Some(p);
+                updates.push(rec);
+                skipped_safety -= 1;
+                // as after that update: the safety layer reset the MPC
+                mpc.reset();
+            }
+        } else if due {
+            last_skipped = None;
+            let pred = predict(sc, t, update_index);
+            if opts.export_updates.contains(&update_index) {
+                for (label, inst) in mpc.instances(sc, t, &meas, &pred) {
+                    exported.push((update_index, label, inst));
                 }
             }
             let (p, rec) = mpc.update(sc, t, &meas, &pred);
             plan = Some(p);
             updates.push(rec);
+            update_index += 1;
             force_update = false;
         }
-        let lead = lead_state(sc, t);
-        let lead_rear = lead.d - sc.lead_length_m;
         let planned = plan.as_ref().and_then(|p| {
             (p.source != PlanSource::CarFollowing)
                 .then(|| p.input_at(t, dt))
@@ -290,23 +351,6 @@ pub fn run(
                 }
             }
         }
-        // Safety layer.
-        let gap = lead_rear - x.d_m;
-        // An episode that has begun holds the brake until the gap is back
-        // at `g_hard` (hysteresis): otherwise an ego stopped just inside the
-        // floor behind a queued lead would be released, re-planned towards
-        // the lead and caught again at every step.
-        let triggered = opts.safety
-            && safety_triggered(
-                gap,
-                x.v_mps,
-                lead.v,
-                lead.a,
-                -c.a_min_mps2,
-                c.gap_hard_min_m,
-            );
-        let hold = opts.safety && in_safety && gap < c.gap_hard_min_m;
-        let safety = triggered || hold;
         if safety {
             let f = plant.vehicle.params.mass_kg * opts.emergency_decel_mps2
                 - plant.vehicle.road_load_n(x.v_mps, sc.grade_at(x.d_m));
@@ -391,6 +435,7 @@ pub fn run(
         crossings,
         safety_steps,
         safety_events,
+        updates_skipped_safety: skipped_safety,
         clamped_steps,
         exported,
     }

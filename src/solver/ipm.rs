@@ -790,8 +790,12 @@ impl Solver {
         }
     }
 
-    /// Slack and multiplier steps from the primal step.
-    fn slack_steps(&mut self) {
+    /// Slack and multiplier steps from the primal step, and the largest
+    /// primal and dual step lengths (fraction to the boundary `tau`) in the
+    /// same pass.
+    fn slack_steps(&mut self, tau: f64) -> (f64, f64) {
+        let mut ap = 1.0f64;
+        let mut az = 1.0f64;
         for s in self.st.iter_mut() {
             let n = s.n;
             let (gj, dw) = (&s.der.gjac, &s.dw[..n]);
@@ -818,24 +822,14 @@ impl Solver {
             let jd = &s.row_jd;
             for j in 0..m {
                 let d = sg[j] * jd[rows[j]] + (hv[j] - sl[j]);
+                let e = musv[j] - zz[j] - sgv[j] * d;
                 ds[j] = d;
-                dz[j] = musv[j] - zz[j] - sgv[j] * d;
-            }
-        }
-    }
-
-    fn max_steps(&self, tau: f64) -> (f64, f64) {
-        let mut ap = 1.0f64;
-        let mut az = 1.0f64;
-        for s in &self.st {
-            let m = s.z.len();
-            let (sl, zz, ds, dz) = (&s.s[..m], &s.z[..m], &s.ds[..m], &s.dz[..m]);
-            for j in 0..m {
-                if ds[j] < 0.0 {
-                    ap = ap.min(-tau * sl[j] / ds[j]);
+                dz[j] = e;
+                if d < 0.0 {
+                    ap = ap.min(-tau * sl[j] / d);
                 }
-                if dz[j] < 0.0 {
-                    az = az.min(-tau * zz[j] / dz[j]);
+                if e < 0.0 {
+                    az = az.min(-tau * zz[j] / e);
                 }
             }
         }
@@ -1206,9 +1200,8 @@ impl Solver {
                 break;
             }
             self.solve_rhs();
-            self.slack_steps();
             let tau = (1.0 - mu).max(0.99);
-            let (amax, az) = self.max_steps(tau);
+            let (amax, az) = self.slack_steps(tau);
             let mut gphi = 0.0;
             for s in &self.st {
                 for (g, d) in s.der.grad.iter().zip(&s.dw) {

@@ -882,6 +882,8 @@ pub struct SafetyTotals {
     pub safety_interventions: u64,
     /// Safety-layer steps.
     pub safety_steps: u64,
+    /// MPC updates skipped while the safety layer braked.
+    pub updates_skipped_safety: u64,
 }
 
 impl Table {
@@ -957,6 +959,7 @@ impl Table {
             fallbacks_car_following: self.sum(&all, "fallbacks_car_following"),
             safety_interventions: self.sum(&all, "safety_interventions"),
             safety_steps: self.sum(&all, "safety_steps"),
+            updates_skipped_safety: self.sum(&all, "updates_skipped_safety"),
         }
     }
 }
@@ -990,7 +993,8 @@ pub fn safety_markdown(s: &SafetyTotals) -> String {
     format!(
         "Safety across all {} runs: {} collisions, {} red-light crossings, worst minimum gap {:.2} m; \
          {} of {} updates had a prediction that made the hard gap infeasible; {} fallbacks \
-         ({} to the car-following law); {} safety-layer interventions ({} steps).\n",
+         ({} to the car-following law); {} safety-layer interventions ({} steps; {} scheduled \
+         updates skipped while the brake held, their plans would not have been applied).\n",
         s.runs,
         s.collisions,
         s.red_crossings,
@@ -1000,7 +1004,8 @@ pub fn safety_markdown(s: &SafetyTotals) -> String {
         s.fallbacks,
         s.fallbacks_car_following,
         s.safety_interventions,
-        s.safety_steps
+        s.safety_steps,
+        s.updates_skipped_safety
     )
 }
 
