@@ -790,15 +790,20 @@ impl Solver {
         }
     }
 
-    /// Slack and multiplier steps from the primal step, and the largest
-    /// primal and dual step lengths (fraction to the boundary `tau`) in the
-    /// same pass.
-    fn slack_steps(&mut self, tau: f64) -> (f64, f64) {
+    /// Slack and multiplier steps from the primal step, and in the same
+    /// pass the largest primal and dual step lengths (fraction to the
+    /// boundary `tau`) and the directional derivative of the barrier
+    /// objective `∇f·dw − μ·Σ ds/s` (returned as (α_max, α_z, gφ)).
+    fn slack_steps(&mut self, tau: f64, mu: f64) -> (f64, f64, f64) {
         let mut ap = 1.0f64;
         let mut az = 1.0f64;
+        let mut gphi = 0.0;
         for s in self.st.iter_mut() {
             let n = s.n;
             let (gj, dw) = (&s.der.gjac, &s.dw[..n]);
+            for (g, d) in s.der.grad.iter().zip(dw) {
+                gphi += g * d;
+            }
             for &i in &s.sp.rows {
                 let i = i as usize;
                 let mut jd = 0.0;
@@ -825,6 +830,7 @@ impl Solver {
                 let e = musv[j] - zz[j] - sgv[j] * d;
                 ds[j] = d;
                 dz[j] = e;
+                gphi -= mu * d / sl[j];
                 if d < 0.0 {
                     ap = ap.min(-tau * sl[j] / d);
                 }
@@ -833,7 +839,7 @@ impl Solver {
                 }
             }
         }
-        (ap, az)
+        (ap, az, gphi)
     }
 
     fn set_trial<P: OcpProblem>(&mut self, prob: &P, alpha: f64) -> bool {
@@ -1201,16 +1207,7 @@ impl Solver {
             }
             self.solve_rhs();
             let tau = (1.0 - mu).max(0.99);
-            let (amax, az) = self.slack_steps(tau);
-            let mut gphi = 0.0;
-            for s in &self.st {
-                for (g, d) in s.der.grad.iter().zip(&s.dw) {
-                    gphi += g * d;
-                }
-                for (&d, &x) in s.ds.iter().zip(&s.s) {
-                    gphi -= mu * d / x;
-                }
-            }
+            let (amax, az, gphi) = self.slack_steps(tau, mu);
             let phi_now = cost_now - mu * lnsum_now;
             let mut alpha = amax;
             let mut accepted = false;
