@@ -173,14 +173,11 @@ fn fallback_chain_shifted_plan_then_car_following() {
     assert!(res.steps.last().unwrap().t_s >= sc.duration_s() - 0.2);
 }
 
-#[test]
-fn safety_layer_brakes_when_the_prediction_lies() {
-    let cfg = VehicleConfig::builtin().unwrap();
-    let (plant, sur) = setup(&cfg);
-    let sc = queue_scenario();
-    // The controller is told the lead keeps its current speed forever; the
-    // real lead stops at t ≈ 16 s.
-    let mut opts = SimOptions {
+/// Options whose predictor lies: the controller is told the lead keeps its
+/// current speed forever; the real lead of `queue_scenario` stops at
+/// t ≈ 16 s.
+fn lying_prediction() -> SimOptions {
+    SimOptions {
         predictor: Some(Arc::new(|sc: &Scenario, t: f64, _k: usize| {
             let mut p = Prediction::ideal(sc, t, 150, 0.1);
             let (d0, v0) = (p.rear_m[0], p.v_mps[0]);
@@ -191,7 +188,15 @@ fn safety_layer_brakes_when_the_prediction_lies() {
             p
         })),
         ..SimOptions::default()
-    };
+    }
+}
+
+#[test]
+fn safety_layer_brakes_when_the_prediction_lies() {
+    let cfg = VehicleConfig::builtin().unwrap();
+    let (plant, sur) = setup(&cfg);
+    let sc = queue_scenario();
+    let mut opts = lying_prediction();
     let res = run(&cfg, &plant, &sur, &sc, &opts);
     let s = summarize(&cfg, &plant, &sc, &res);
     assert!(s.safety_interventions >= 1, "{s:?}");
@@ -329,18 +334,7 @@ fn skipping_updates_while_the_safety_layer_brakes_gives_the_same_run() {
     let cfg = VehicleConfig::builtin().unwrap();
     let (plant, sur) = setup(&cfg);
     let sc = queue_scenario();
-    let mut opts = SimOptions {
-        predictor: Some(Arc::new(|sc: &Scenario, t: f64, _k: usize| {
-            let mut p = Prediction::ideal(sc, t, 150, 0.1);
-            let (d0, v0) = (p.rear_m[0], p.v_mps[0]);
-            for k in 0..p.rear_m.len() {
-                p.rear_m[k] = d0 + v0 * 0.1 * k as f64;
-                p.v_mps[k] = v0;
-            }
-            p
-        })),
-        ..SimOptions::default()
-    };
+    let mut opts = lying_prediction();
     let skipped = run(&cfg, &plant, &sur, &sc, &opts);
     opts.solve_during_safety = true;
     let solved = run(&cfg, &plant, &sur, &sc, &opts);

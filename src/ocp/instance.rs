@@ -303,9 +303,8 @@ pub struct PowerDerivs {
 const MAX_POW: usize = 24;
 
 impl MotorPoly {
-    /// Electric power, W, at speed `omega` (rad/s) and torque `t` (N·m).
-    pub fn power(&self, omega: f64, t: f64) -> f64 {
-        // the value part of `power_derivs`, same operations in the same order
+    /// Powers `yⁱ`, `zⁱ` (i < MAX_POW) of the scaled speed and torque.
+    fn scaled_powers(&self, omega: f64, t: f64) -> ([f64; MAX_POW], [f64; MAX_POW]) {
         let y = omega / self.omega_scale;
         let z = t / self.torque_scale;
         let mut yp = [1.0f64; MAX_POW];
@@ -314,6 +313,13 @@ impl MotorPoly {
             yp[i] = yp[i - 1] * y;
             zp[i] = zp[i - 1] * z;
         }
+        (yp, zp)
+    }
+
+    /// Electric power, W, at speed `omega` (rad/s) and torque `t` (N·m).
+    pub fn power(&self, omega: f64, t: f64) -> f64 {
+        // the value part of `power_derivs`, same operations in the same order
+        let (yp, zp) = self.scaled_powers(omega, t);
         let mut p = 0.0;
         for term in &self.terms {
             let a = (term[0] as usize).min(MAX_POW - 1);
@@ -328,14 +334,7 @@ impl MotorPoly {
 
     /// Electric power and its first and second derivatives.
     pub fn power_derivs(&self, omega: f64, t: f64) -> PowerDerivs {
-        let y = omega / self.omega_scale;
-        let z = t / self.torque_scale;
-        let mut yp = [1.0f64; MAX_POW];
-        let mut zp = [1.0f64; MAX_POW];
-        for i in 1..MAX_POW {
-            yp[i] = yp[i - 1] * y;
-            zp[i] = zp[i - 1] * z;
-        }
+        let (yp, zp) = self.scaled_powers(omega, t);
         let (mut p, mut py, mut pz, mut pyy, mut pyz, mut pzz) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
         for term in &self.terms {
             let a = term[0] as usize;

@@ -1034,9 +1034,12 @@ impl Solver {
                         .and_then(|z| z.get(i))
                         .copied()
                 };
-                s.z_unknown[j] = warm && !given.is_some_and(|z| z.is_finite() && z > 0.0);
-                s.z[j] = match given {
-                    Some(z) if warm && z.is_finite() && z > 0.0 => {
+                // a given multiplier of exactly 0 marks a side the warm
+                // start does not know (see `init_unknown_multipliers`)
+                let known = given.filter(|&z| warm && z.is_finite() && z > 0.0);
+                s.z_unknown[j] = warm && known.is_none();
+                s.z[j] = match known {
+                    Some(z) => {
                         let z = (z * sc).max(1e-2 * mu / s.s[j]).max(1e-14);
                         if reset {
                             // keep the warm multipliers' pattern, but
