@@ -377,3 +377,72 @@ fn skipping_updates_while_the_safety_layer_brakes_gives_the_same_run() {
     // the skipped updates are not counted (a braking-time update can fall back)
     assert!(s1.fallbacks <= s2.fallbacks);
 }
+
+/// When the ego, held at signal `id`'s stop line, first crosses it in a run
+/// of `sc` (s), and when that light last turned passable before (s).
+fn crossing_after_wait(sc: &Scenario, id: &str) -> (f64, f64) {
+    let cfg = VehicleConfig::builtin().unwrap();
+    let (plant, sur) = setup(&cfg);
+    let res = run(&cfg, &plant, &sur, sc, &SimOptions::default());
+    let s = summarize(&cfg, &plant, sc, &res);
+    assert_eq!((s.collisions, s.red_crossings), (0, 0));
+    let sig = sc.signals.iter().find(|g| g.id == id).expect("signal");
+    let line = sig.stop_line_m;
+    let crossed = res
+        .steps
+        .iter()
+        .find(|st| st.ego_d_m > line)
+        .map(|st| st.t_s)
+        .expect("the ego never crossed");
+    let waited = res
+        .steps
+        .iter()
+        .any(|st| st.t_s < crossed - 20.0 && st.ego_v_mps < 0.05 && line - st.ego_d_m < 2.0);
+    assert!(waited, "the ego did not wait at the line of {id}");
+    let green = sig
+        .intervals
+        .iter()
+        .filter(|iv| iv.state == SignalState::Green && iv.start_s <= crossed)
+        .map(|iv| iv.start_s)
+        .fold(f64::NEG_INFINITY, f64::max);
+    (crossed, green)
+}
+
+#[test]
+fn a_car_held_at_a_red_line_far_behind_its_lead_leaves_on_green() {
+    // corridor-lead24: the ego waits at J8:11 while its lead gets 0.7 km
+    // ahead (a far-band objective of ~1e8). The crossing candidate,
+    // warm-started from the wait it contradicts, failed for its whole
+    // budget at every update of the 70 s green, and the car left only at
+    // the end of it (t = 402 s); it starts from the cold guess now.
+    let sc = ecodrive::scenario::load("corridor-lead24").unwrap();
+    let (crossed, green) = crossing_after_wait(&sc, "J8:11");
+    assert!(
+        crossed < green + 3.0,
+        "crossed at {crossed:.1} s, green at {green} s"
+    );
+}
+
+#[test]
+#[ignore = "open (issue #5): from a lead 1 km ahead the crossing solve fails from either start"]
+fn a_car_held_at_a_red_line_a_kilometre_behind_its_lead_leaves_on_green() {
+    // The lead cruises through; the ego stops at a line that is red for a
+    // minute while the lead gets a kilometre ahead. Both the warm and the
+    // cold crossing solve end infeasible on their budget at every update
+    // from t = 68 s on, and the car sits through the green.
+    let mut sc = Scenario::from_speed_trace("far", &[0.0, 150.0], &[15.0, 15.0]).unwrap();
+    sc.signals = vec![signal(
+        "S1",
+        300.0,
+        &[
+            (0.0, 15.0, SignalState::Green),
+            (15.0, 75.0, SignalState::Red),
+            (75.0, 400.0, SignalState::Green),
+        ],
+    )];
+    let (crossed, green) = crossing_after_wait(&sc, "S1");
+    assert!(
+        crossed < green + 3.0,
+        "crossed at {crossed:.1} s, green at {green} s"
+    );
+}

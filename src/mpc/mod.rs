@@ -19,14 +19,21 @@ pub mod windows;
 use crate::config::VehicleConfig;
 use crate::models::drivetrain::Surrogates;
 use crate::models::{Plant, PlantInput};
-use crate::ocp::solve::{shift_for, solve_instance_with, OcpWorkspace, PrimalDual, SolveOptions};
+use crate::ocp::solve::{
+    initial_guess, shift_for, solve_instance_with, to_trajectory, OcpWorkspace, PrimalDual,
+    SolveOptions,
+};
 use crate::ocp::OcpInstance;
 use crate::scenario::Scenario;
 use build::{build_instance, Measured};
 use prediction::Prediction;
 use serde::Serialize;
 use std::time::Instant;
-use windows::{candidates, Kinematics};
+use windows::{candidates, Choice, Kinematics};
+
+/// A candidate's choice per intersection: (signal index, opening time s
+/// of the window crossed, or `None` for "later").
+type Choices = Vec<(usize, Option<f64>)>;
 
 /// Largest constraint violation (own units) of a plan the controller
 /// accepts from a solve that did not converge.
@@ -157,6 +164,8 @@ pub struct Mpc<'a> {
     /// Positions of the last successful plan: (its time s, d_k m).
     plan_positions: Option<(f64, Vec<f64>)>,
     last_choice: Option<String>,
+    /// The choices of `last_choice`.
+    last_choices: Choices,
     updates: usize,
     /// The last update's OCP instance of the chosen candidate (for export).
     pub last_instance: Option<OcpInstance>,
@@ -181,6 +190,7 @@ impl<'a> Mpc<'a> {
             plan: None,
             plan_positions: None,
             last_choice: None,
+            last_choices: Vec::new(),
             updates: 0,
             last_instance: None,
         }
@@ -218,6 +228,7 @@ impl<'a> Mpc<'a> {
         self.plan = None;
         self.plan_positions = None;
         self.last_choice = None;
+        self.last_choices.clear();
     }
 
     /// The OCP instances of all candidates at an update (for export/tests).
@@ -228,6 +239,21 @@ impl<'a> Mpc<'a> {
         x: &Measured,
         pred: &Prediction,
     ) -> Vec<(String, OcpInstance)> {
+        self.candidate_instances(sc, t_s, x, pred)
+            .into_iter()
+            .map(|(label, _, inst)| (label, inst))
+            .collect()
+    }
+
+    /// [`Mpc::instances`] with each candidate's choices: (signal index,
+    /// opening time s of the window crossed, or `None` for "later").
+    fn candidate_instances(
+        &self,
+        sc: &Scenario,
+        t_s: f64,
+        x: &Measured,
+        pred: &Prediction,
+    ) -> Vec<(String, Choices, OcpInstance)> {
         let c = &self.cfg.controller;
         let n = self.cfg.horizon_steps();
         let kin = Kinematics {
@@ -267,6 +293,18 @@ impl<'a> Mpc<'a> {
             .map(|cand| {
                 (
                     cand.label(sc),
+                    cand.choices
+                        .iter()
+                        .map(|(i, _, c)| {
+                            (
+                                *i,
+                                match c {
+                                    Choice::Cross(w) => Some(w.start_s),
+                                    Choice::Later => None,
+                                },
+                            )
+                        })
+                        .collect(),
                     build_instance(
                         self.cfg,
                         self.plant,
@@ -328,17 +366,23 @@ impl<'a> Mpc<'a> {
         let prev_by_label = std::mem::take(&mut self.warm_by_label);
         let inject = self.opts.inject_failures.contains(&self.updates);
         self.updates += 1;
-        let mut best: Option<(f64, String, crate::ocp::solve::OcpResult, OcpInstance)> = None;
+        let mut best: Option<(
+            f64,
+            String,
+            Choices,
+            crate::ocp::solve::OcpResult,
+            OcpInstance,
+        )> = None;
         let mut least_bad: Option<(f64, String, crate::ocp::solve::OcpResult, OcpInstance)> = None;
         let (mut iterations, mut n_cand) = (0, 0);
         let mut last_status = String::from("no_candidate");
-        let mut cands = self.instances(sc, t_s, x, pred);
+        let mut cands = self.candidate_instances(sc, t_s, x, pred);
         // Candidates come earliest crossing first, "later" last. The
         // previous choice goes first when it is a crossing (the likeliest
         // winner, and the warm start fits it best); a previous "wait" does
         // not, so that a window opening gets the full budget.
         if let Some(prev) = self.last_choice.as_deref().filter(|p| !p.contains("later")) {
-            if let Some(i) = cands.iter().position(|(l, _)| l == prev) {
+            if let Some(i) = cands.iter().position(|(l, _, _)| l == prev) {
                 let c = cands.remove(i);
                 cands.insert(0, c);
             }
@@ -348,7 +392,8 @@ impl<'a> Mpc<'a> {
         let mut secondary = self.opts.solve.clone();
         secondary.max_total_iter = secondary.max_total_iter.min(self.opts.secondary_max_iter);
         let mut pruned = 0;
-        for (i, (label, inst)) in cands.into_iter().enumerate() {
+        let last_choices = std::mem::take(&mut self.last_choices);
+        for (i, (label, choices, inst)) in cands.into_iter().enumerate() {
             // SPEC §11.3: a candidate whose objective cannot get below the
             // best plan found so far is not solved (the bound is rigorous,
             // so this never changes the choice).
@@ -366,9 +411,30 @@ impl<'a> Mpc<'a> {
                 .iter()
                 .find(|(l, _)| *l == label)
                 .map(|(_, pd)| pd);
-            let warm = own
+            let mut warm = own
                 .or(prev.as_ref())
                 .map(|pd| shift_for(&inst, pd, shift_steps));
+            // A candidate that decides an intersection differently from
+            // the previous plan (cross instead of wait, or another window)
+            // starts from whichever of the shifted previous plan and the
+            // cold guess violates its constraints less. Measured on
+            // corridor-lead24: a car held at a red line 1 km behind its
+            // lead, warm-started from its wait, failed the crossing solve
+            // for its whole budget at every update of a 70 s green and
+            // crossed only at the next one; the cold start converges
+            // (docs/CONTROLLER.md, "Warm starts").
+            let conflicts = choices
+                .iter()
+                .any(|(j, c)| last_choices.iter().any(|(i, pc)| i == j && pc != c));
+            if own.is_none() && conflicts {
+                if let Some(w) = &warm {
+                    let viol =
+                        |w: &[Vec<f64>]| inst.evaluate(&to_trajectory(&inst, w)).max_violation;
+                    if viol(&initial_guess(&inst)) < viol(&w.w) {
+                        warm = None;
+                    }
+                }
+            }
             let mut res = solve_instance_with(&mut self.ws, &inst, opts, warm.as_ref());
             // The warm start carries the previous plan's torque sign pattern;
             // for a different window (stop instead of go) it can be the wrong
@@ -405,7 +471,7 @@ impl<'a> Mpc<'a> {
                 self.warm_by_label
                     .push((label.clone(), res.primal_dual.clone()));
                 if best.as_ref().is_none_or(|b| res.objective < b.0) {
-                    best = Some((res.objective, label, res, inst));
+                    best = Some((res.objective, label, choices, res, inst));
                 }
             } else if least_bad.as_ref().is_none_or(|b| res.max_violation < b.0) {
                 least_bad = Some((res.max_violation, label, res, inst));
@@ -413,7 +479,7 @@ impl<'a> Mpc<'a> {
         }
         let solve_time_s = t0.elapsed().as_secs_f64();
         let (plan, status, chosen, objective, hard_gap_infeasible) = match best {
-            Some((obj, label, res, inst)) => {
+            Some((obj, label, choices, res, inst)) => {
                 let plan = Plan {
                     t0_s: t_s,
                     inputs: res
@@ -433,9 +499,15 @@ impl<'a> Mpc<'a> {
                 let violated = hard_gap_violated(&inst, &res.traj, c.gap_hard_min_m);
                 self.last_instance = Some(inst);
                 self.last_choice = Some(label.clone());
+                self.last_choices = choices;
                 (plan, res.status.as_str().to_string(), label, obj, violated)
             }
             None => {
+                // The next update's new candidates start from the least
+                // violating attempt with no choices to compare (`last_choices`
+                // stays empty). Comparing against the attempt's choices or the
+                // applied plan's instead was measured worse on corridor-lead24
+                // (6 and 38 fallbacks instead of 2).
                 self.warm = least_bad.as_ref().map(|b| b.2.primal_dual.clone());
                 let hard_gap = least_bad
                     .as_ref()
