@@ -424,12 +424,14 @@ fn a_car_held_at_a_red_line_far_behind_its_lead_leaves_on_green() {
 }
 
 #[test]
-#[ignore = "open (issue #5): from a lead 1 km ahead the crossing solve fails from either start"]
 fn a_car_held_at_a_red_line_a_kilometre_behind_its_lead_leaves_on_green() {
     // The lead cruises through; the ego stops at a line that is red for a
-    // minute while the lead gets a kilometre ahead. Both the warm and the
-    // cold crossing solve end infeasible on their budget at every update
-    // from t = 68 s on, and the car sits through the green.
+    // minute while the lead gets a kilometre ahead. With the objective
+    // scaled to a largest gradient of 100 (IPOPT's default) and the hold
+    // row at the standing car's position, both the warm and the cold
+    // crossing solve ended infeasible on their budget at every update from
+    // t = 68 s on, and the car sat through the green. Either
+    // `OCP_MAX_SCALED_GRADIENT` = 10 or `HOLD_ROOM_M` alone lets it leave.
     let mut sc = Scenario::from_speed_trace("far", &[0.0, 150.0], &[15.0, 15.0]).unwrap();
     sc.signals = vec![signal(
         "S1",

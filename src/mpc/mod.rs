@@ -132,7 +132,7 @@ impl Default for MpcOptions {
                 // pattern (docs/CONTROLLER.md).
                 ipm: crate::solver::Options {
                     tol: 1e-6,
-                    ..Default::default()
+                    ..SolveOptions::default().ipm
                 },
                 relaxed_tol: Some(1e-2),
                 // Measured on analog-11084: 18 of 158 warm refinement trials

@@ -4,8 +4,9 @@
 //! A *window* is a maximal interval in which the light is passable for
 //! planning (green; yellow too if `yellow_is_red` is false). Choosing window
 //! `[g, r)` of the stop line at `s` means: the ego's front stays at or
-//! behind `s − STOP_MARGIN_M` at every sample `t_k < g + dt` (so the crossing happens after
-//! `g`), and is past `s` at every sample `t_k ≥ r` (the crossing is
+//! behind `s − STOP_MARGIN_M` (or, for a car already there, within
+//! `HOLD_ROOM_M` of where it stands) at every sample `t_k < g + dt` (so
+//! the crossing happens after `g`), and is past `s` at every sample `t_k ≥ r` (the crossing is
 //! complete by `r`). Choosing "later" keeps the front behind `s` over the
 //! whole horizon. Each intersection in reach gets its windows; the
 //! candidates are their consistent combinations (crossings in route order)
@@ -17,6 +18,16 @@ use crate::scenario::{Scenario, SignalState};
 /// planned front never rides the line itself, so that round-off in the
 /// solver and the plant cannot put it a micrometre past the line on red.
 pub const STOP_MARGIN_M: f64 = 0.2;
+
+/// Room, m, that a hold row keeps ahead of the first planned position
+/// `d_1 = d_0 + dt·v_0`, which the initial state fixes. With the bound at
+/// the car's position (a car standing at its hold line) the row on `d_1`
+/// has no interior, or is violated by the round-off of `dt·v_0` (1e-12 m),
+/// whatever the plan: the interior-point multipliers then diverge.
+/// Measured on analog-10196 at t = 450 s: the wait failed numerically with
+/// the bound at `d_0` and solves cold in 50 iterations with this room. A
+/// micrometre per update is all a standing car may creep.
+pub const HOLD_ROOM_M: f64 = 1e-6;
 
 /// A passable interval of one signal, absolute times, s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -204,7 +215,7 @@ pub fn candidates(
                 Choice::Later => (f64::INFINITY, f64::INFINITY),
             };
             // Screen: stay behind s until `open` must be possible ...
-            let hold = (s - STOP_MARGIN_M).max(kin.d0);
+            let hold = (s - STOP_MARGIN_M).max(kin.d0 + dt_s * kin.v0.max(0.0) + HOLD_ROOM_M);
             let t_hold = (open + dt_s - t0_s).min(horizon);
             if t_hold > 0.0 && kin.d_near(t_hold) > hold + 1e-6 {
                 continue 'combo;

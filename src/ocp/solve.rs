@@ -62,10 +62,24 @@ pub struct SolveOptions {
     pub relaxed_tol: Option<f64>,
 }
 
+/// Largest scaled objective gradient of the eco-driving OCP's solves
+/// ([`Options::max_scaled_gradient`]; IPOPT's default is 100). With a lead
+/// kilometres ahead the far-band pull dominates the gradient (J ≈ 10⁸),
+/// and at 100 the filter keeps accepting steps that trade feasibility for
+/// objective: cold solves of five instances exported where a car waits at
+/// or leaves a red line took 165–225 iterations, 68–186 at 10 (fewer on
+/// four). On the committed instance set: equal or fewer iterations on 24
+/// of 28 (884 → 796 in all), objectives within 1e-8·|J|; closed loop of
+/// `reproduce --no-noise`: 9 → 3 fallbacks (docs/SOLVER.md §2).
+pub const OCP_MAX_SCALED_GRADIENT: f64 = 10.0;
+
 impl Default for SolveOptions {
     fn default() -> Self {
         Self {
-            ipm: Options::default(),
+            ipm: Options {
+                max_scaled_gradient: OCP_MAX_SCALED_GRADIENT,
+                ..Options::default()
+            },
             refine_rounds: 4,
             warm_relaxed_first: true,
             warm_refine_rounds: 1,

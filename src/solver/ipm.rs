@@ -982,8 +982,9 @@ impl Solver {
                 gmax = gmax.max(g.abs());
             }
         }
-        if gmax.is_finite() && gmax > 100.0 {
-            self.obj_scale = 100.0 / gmax;
+        let gtarget = opts.max_scaled_gradient;
+        if gmax.is_finite() && gmax > gtarget {
+            self.obj_scale = gtarget / gmax;
         }
         let sc = self.obj_scale;
         let mut push0 = if warm {

@@ -187,6 +187,11 @@ pub struct Options {
     /// A warm start raises μ₀ to the average complementarity `sᵀz/m` of
     /// its initialized point (capped at `mu_init`) when that is larger.
     pub warm_mu_from_complementarity: bool,
+    /// The objective is scaled so that its largest gradient entry at the
+    /// starting point is at most this (IPOPT's `nlp_scaling_max_gradient`,
+    /// default 100; the eco-driving OCP uses 10, see
+    /// `ocp::solve::SolveOptions`).
+    pub max_scaled_gradient: f64,
 }
 
 impl Default for Options {
@@ -205,6 +210,7 @@ impl Default for Options {
             warm_infeasible_mu: 1e-2,
             warm_infeasible_push: 1e-1,
             warm_mu_from_complementarity: false,
+            max_scaled_gradient: 100.0,
         }
     }
 }
