@@ -60,6 +60,18 @@ pub struct SolveOptions {
     /// Tolerance of the relaxed solve of a warm start (it only chooses the
     /// sign pattern); `None`: the phase tolerance.
     pub relaxed_tol: Option<f64>,
+    /// A phase started from an earlier phase of the same solve (the
+    /// fixed-pattern solve from the relaxed point, refinements) pushes each
+    /// slack no further than its barrier centre `μ₀/z`
+    /// ([`Options::warm_push_to_centre`]) instead of 1e-3. For the MPC's
+    /// loose relaxed phase: a car standing at its hold line has position
+    /// rows with 1e-6 m of room and multipliers of 1e5, and the push put
+    /// them 1e-3 out of complementarity (15–20 iterations to recover, at
+    /// every update of a long red). Measured, `reproduce --no-noise`: total
+    /// iterations −2.5 %, the largest update 85 → 73 iterations, same
+    /// results; on cold strict solves it costs iterations (committed
+    /// instances 796 → 867), so it is off by default.
+    pub phase_push_to_centre: bool,
 }
 
 /// Largest scaled objective gradient of the eco-driving OCP's solves
@@ -87,6 +99,7 @@ impl Default for SolveOptions {
             max_time_s: 10.0,
             max_total_iter: usize::MAX,
             relaxed_tol: None,
+            phase_push_to_centre: false,
         }
     }
 }
@@ -397,6 +410,7 @@ impl Runner<'_> {
             o.warm_mu_from_complementarity = true;
         } else {
             o.warm_infeasible_tol = f64::INFINITY;
+            o.warm_push_to_centre = self.opts.phase_push_to_centre;
         }
         o.max_time_s = (self.opts.max_time_s - self.t0.elapsed().as_secs_f64()).max(1e-3);
         o.max_iter = o

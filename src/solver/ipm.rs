@@ -1019,7 +1019,6 @@ impl Solver {
                     push0
                 };
                 let h = s.side_sign[j] * (s.der.val.g[i] - s.side_bound[j]);
-                s.s[j] = h.max(push);
                 let given = if s.side_sign[j] > 0.0 {
                     start
                         .z_lo
@@ -1038,6 +1037,13 @@ impl Solver {
                 // a given multiplier of exactly 0 marks a side the warm
                 // start does not know (see `init_unknown_multipliers`)
                 let known = given.filter(|&z| warm && z.is_finite() && z > 0.0);
+                let push = match known {
+                    Some(z) if opts.warm_push_to_centre && !reset => {
+                        push.min((mu / (z * sc)).max(1e-10))
+                    }
+                    _ => push,
+                };
+                s.s[j] = h.max(push);
                 s.z_unknown[j] = warm && known.is_none();
                 s.z[j] = match known {
                     Some(z) => {

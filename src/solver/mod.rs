@@ -192,6 +192,9 @@ pub struct Options {
     /// default 100; the eco-driving OCP uses 10, see
     /// `ocp::solve::SolveOptions`).
     pub max_scaled_gradient: f64,
+    /// A warm start pushes a slack whose multiplier it gives no further
+    /// than the barrier's centre `μ₀/z` (instead of `bound_push`).
+    pub warm_push_to_centre: bool,
 }
 
 impl Default for Options {
@@ -211,6 +214,7 @@ impl Default for Options {
             warm_infeasible_push: 1e-1,
             warm_mu_from_complementarity: false,
             max_scaled_gradient: 100.0,
+            warm_push_to_centre: false,
         }
     }
 }
