@@ -394,27 +394,39 @@ fn crossing_after_wait(sc: &Scenario, id: &str) -> (f64, f64) {
         .find(|st| st.ego_d_m > line)
         .map(|st| st.t_s)
         .expect("the ego never crossed");
-    let waited = res
+    // the wait: the first step standing within 2 m of the line, at least
+    // 20 s before the crossing
+    let waited_from = res
         .steps
         .iter()
-        .any(|st| st.t_s < crossed - 20.0 && st.ego_v_mps < 0.05 && line - st.ego_d_m < 2.0);
-    assert!(waited, "the ego did not wait at the line of {id}");
+        .find(|st| st.t_s < crossed - 20.0 && st.ego_v_mps < 0.05 && line - st.ego_d_m < 2.0)
+        .map(|st| st.t_s)
+        .expect("the ego did not wait at the line");
+    // the first green that opens after the wait began: a car that sat
+    // through it and left on a later one fails the callers' check
     let green = sig
         .intervals
         .iter()
-        .filter(|iv| iv.state == SignalState::Green && iv.start_s <= crossed)
+        .filter(|iv| iv.state == SignalState::Green && iv.start_s >= waited_from)
         .map(|iv| iv.start_s)
-        .fold(f64::NEG_INFINITY, f64::max);
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        green.is_finite(),
+        "no green at {id} after t = {waited_from} s"
+    );
     (crossed, green)
 }
 
 #[test]
 fn a_car_held_at_a_red_line_far_behind_its_lead_leaves_on_green() {
     // corridor-lead24: the ego waits at J8:11 while its lead gets 0.7 km
-    // ahead (a far-band objective of ~1e8). The crossing candidate,
-    // warm-started from the wait it contradicts, failed for its whole
-    // budget at every update of the 70 s green, and the car left only at
-    // the end of it (t = 402 s); it starts from the cold guess now.
+    // ahead (a far-band objective of ~1e8). On `8e83dd2` the crossing
+    // candidate, warm-started from the wait it contradicts, failed for its
+    // whole budget at every update of the 70 s green, and the car left
+    // only at the end of it (t = 402 s). The warm-start rule for such
+    // candidates fixed it first; since the objective scaling of the OCP
+    // (`OCP_MAX_SCALED_GRADIENT`) the crossing solves converge from either
+    // start, and this test guards the behaviour, not one mechanism.
     let sc = ecodrive::scenario::load("corridor-lead24").unwrap();
     let (crossed, green) = crossing_after_wait(&sc, "J8:11");
     assert!(
@@ -426,12 +438,13 @@ fn a_car_held_at_a_red_line_far_behind_its_lead_leaves_on_green() {
 #[test]
 fn a_car_held_at_a_red_line_a_kilometre_behind_its_lead_leaves_on_green() {
     // The lead cruises through; the ego stops at a line that is red for a
-    // minute while the lead gets a kilometre ahead. With the objective
-    // scaled to a largest gradient of 100 (IPOPT's default) and the hold
-    // row at the standing car's position, both the warm and the cold
-    // crossing solve ended infeasible on their budget at every update from
-    // t = 68 s on, and the car sat through the green. Either
-    // `OCP_MAX_SCALED_GRADIENT` = 10 or `HOLD_ROOM_M` alone lets it leave.
+    // minute while the lead gets a kilometre ahead. On `8e83dd2` both the
+    // warm and the cold crossing solve ended infeasible on their budget at
+    // every update from t = 68 s on, and the car sat through the green.
+    // It leaves on the green since three solver changes (the OCP's
+    // objective scaling `OCP_MAX_SCALED_GRADIENT`, the hold row's
+    // `HOLD_ROOM_M`, the MPC's `phase_push_to_centre`); with all three
+    // reverted it never crosses.
     let mut sc = Scenario::from_speed_trace("far", &[0.0, 150.0], &[15.0, 15.0]).unwrap();
     sc.signals = vec![signal(
         "S1",

@@ -165,7 +165,9 @@ pub struct Mpc<'a> {
     /// Positions of the last successful plan: (its time s, d_k m).
     plan_positions: Option<(f64, Vec<f64>)>,
     last_choice: Option<String>,
-    /// The choices of `last_choice`.
+    /// The choices of `last_choice`; empty after an update that fell back
+    /// (its new candidates start from the least violating attempt, with no
+    /// choices to compare), while `last_choice` keeps the old label.
     last_choices: Choices,
     updates: usize,
     /// The last update's OCP instance of the chosen candidate (for export).
@@ -431,7 +433,9 @@ impl<'a> Mpc<'a> {
                 if let Some(w) = &warm {
                     let viol =
                         |w: &[Vec<f64>]| inst.evaluate(&to_trajectory(&inst, w)).max_violation;
-                    if viol(&initial_guess(&inst)) < viol(&w.w) {
+                    // both below the feasibility tolerance is a tie (kept
+                    // warm): the rest is round-off
+                    if viol(&initial_guess(&inst)).max(FEASIBILITY_TOL) < viol(&w.w) {
                         warm = None;
                     }
                 }

@@ -5,7 +5,8 @@
 //! planning (green; yellow too if `yellow_is_red` is false). Choosing window
 //! `[g, r)` of the stop line at `s` means: the ego's front stays at or
 //! behind `s − STOP_MARGIN_M` (or, for a car already there, within
-//! `HOLD_ROOM_M` of where it stands) at every sample `t_k < g + dt` (so
+//! `HOLD_ROOM_M` of where its current speed takes it in one step, and never
+//! past `s`) at every sample `t_k < g + dt` (so
 //! the crossing happens after `g`), and is past `s` at every sample `t_k ≥ r` (the crossing is
 //! complete by `r`). Choosing "later" keeps the front behind `s` over the
 //! whole horizon. Each intersection in reach gets its windows; the
@@ -25,8 +26,10 @@ pub const STOP_MARGIN_M: f64 = 0.2;
 /// has no interior, or is violated by the round-off of `dt·v_0` (1e-12 m),
 /// whatever the plan: the interior-point multipliers then diverge.
 /// Measured on analog-10196 at t = 450 s: the wait failed numerically with
-/// the bound at `d_0` and solves cold in 50 iterations with this room. A
-/// micrometre per update is all a standing car may creep.
+/// the bound at `d_0` and solves cold in 50 iterations with this room. The
+/// row lets the car 1 µm beyond where its current speed takes it in one
+/// step (a standing car creeps at most a micrometre per update), and the
+/// hold never passes the stop line itself.
 pub const HOLD_ROOM_M: f64 = 1e-6;
 
 /// A passable interval of one signal, absolute times, s.
@@ -215,7 +218,10 @@ pub fn candidates(
                 Choice::Later => (f64::INFINITY, f64::INFINITY),
             };
             // Screen: stay behind s until `open` must be possible ...
-            let hold = (s - STOP_MARGIN_M).max(kin.d0 + dt_s * kin.v0.max(0.0) + HOLD_ROOM_M);
+            // never past the line itself: a car that cannot stop before
+            // it keeps an infeasible row (and fails), as it should
+            let d1 = kin.d0 + dt_s * kin.v0.max(0.0);
+            let hold = (s - STOP_MARGIN_M).max((d1 + HOLD_ROOM_M).min(s));
             let t_hold = (open + dt_s - t0_s).min(horizon);
             if t_hold > 0.0 && kin.d_near(t_hold) > hold + 1e-6 {
                 continue 'combo;

@@ -62,7 +62,7 @@ pub struct SolveOptions {
     pub relaxed_tol: Option<f64>,
     /// A phase started from an earlier phase of the same solve (the
     /// fixed-pattern solve from the relaxed point, refinements) pushes each
-    /// slack no further than its barrier centre `μ₀/z`
+    /// slack no further than its barrier centre `μ₀/(sc·z)`
     /// ([`Options::warm_push_to_centre`]) instead of 1e-3. For the MPC's
     /// loose relaxed phase: a car standing at its hold line has position
     /// rows with 1e-6 m of room and multipliers of 1e5, and the push put

@@ -969,7 +969,8 @@ impl Solver {
             let s0 = &mut self.st[0];
             prob.initial_state(&mut s0.w[..nx0]);
         }
-        // gradient-based objective scaling (as IPOPT): max |∇f| ≤ 100
+        // gradient-based objective scaling (as IPOPT): max |∇f| ≤
+        // `opts.max_scaled_gradient`
         self.obj_scale = 1.0;
         let mut gmax = 0.0f64;
         for k in 0..=nn {

@@ -193,7 +193,10 @@ pub struct Options {
     /// `ocp::solve::SolveOptions`).
     pub max_scaled_gradient: f64,
     /// A warm start pushes a slack whose multiplier it gives no further
-    /// than the barrier's centre `μ₀/z` (instead of `bound_push`).
+    /// than the scaled barrier's centre `μ₀/(sc·z)` (z the given, unscaled
+    /// multiplier, sc the objective scale; at least 1e-10) instead of
+    /// `min(bound_push, 1e-3)`. Not applied when the start is reset as
+    /// badly infeasible (`warm_infeasible_tol`).
     pub warm_push_to_centre: bool,
 }
 
