@@ -419,13 +419,12 @@ impl<'a> Mpc<'a> {
                 .map(|pd| shift_for(&inst, pd, shift_steps));
             // A candidate that decides an intersection differently from
             // the previous plan (cross instead of wait, or another window)
-            // starts from whichever of the shifted previous plan and the
-            // cold guess violates its constraints less. Measured on
-            // corridor-lead24: a car held at a red line 1 km behind its
-            // lead, warm-started from its wait, failed the crossing solve
-            // for its whole budget at every update of a 70 s green and
-            // crossed only at the next one; the cold start converges
-            // (docs/CONTROLLER.md, "Warm starts").
+            // starts cold when the shifted previous plan violates its
+            // constraints more than the cold guess. When introduced (objective
+            // scaling 100) it got corridor-lead24's car through a green it
+            // had sat through; since the OCP's scaling of 10 it changes no
+            // shipped result and stays as a guard (docs/CONTROLLER.md,
+            // "Warm starts per candidate").
             let conflicts = choices
                 .iter()
                 .any(|(j, c)| last_choices.iter().any(|(i, pc)| i == j && pc != c));
@@ -512,7 +511,7 @@ impl<'a> Mpc<'a> {
                 // violating attempt with no choices to compare (`last_choices`
                 // stays empty). Comparing against the attempt's choices or the
                 // applied plan's instead was measured worse on corridor-lead24
-                // (6 and 38 fallbacks instead of 2).
+                // (`4191f5e`: 6 and 38 fallbacks instead of 2).
                 self.warm = least_bad.as_ref().map(|b| b.2.primal_dual.clone());
                 let hard_gap = least_bad
                     .as_ref()

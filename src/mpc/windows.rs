@@ -6,8 +6,8 @@
 //! `[g, r)` of the stop line at `s` means: the ego's front stays at or
 //! behind `s − STOP_MARGIN_M` (or, for a car already there, within
 //! `HOLD_ROOM_M` of where its current speed takes it in one step, and never
-//! past `s`) at every sample `t_k < g + dt` (so
-//! the crossing happens after `g`), and is past `s` at every sample `t_k ≥ r` (the crossing is
+//! past `s`) at every sample `t_k < g + dt` (so the crossing happens after
+//! `g`), and is past `s` at every sample `t_k ≥ r` (the crossing is
 //! complete by `r`). Choosing "later" keeps the front behind `s` over the
 //! whole horizon. Each intersection in reach gets its windows; the
 //! candidates are their consistent combinations (crossings in route order)
