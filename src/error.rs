@@ -24,4 +24,19 @@ pub enum Error {
     /// Invalid or unreadable drive cycle / speed trace.
     #[error(transparent)]
     Cycle(#[from] crate::cycles::CycleError),
+    /// Invalid or unreadable traffic scenario (also from the SUMO importer).
+    #[error(transparent)]
+    Scenario(#[from] crate::scenario::ScenarioError),
+    /// Invalid prediction-noise configuration.
+    #[error(transparent)]
+    Noise(#[from] crate::mpc::noise::NoiseError),
+    /// Invalid sweep grid, shard or table.
+    #[error(transparent)]
+    Sweep(#[from] crate::study::sweep::SweepError),
+    /// Invalid OCP instance.
+    #[error(transparent)]
+    Instance(#[from] crate::ocp::instance::InstanceError),
+    /// Unreadable OCP instance document.
+    #[error(transparent)]
+    OcpRead(#[from] crate::ocp::instance::OcpReadError),
 }

@@ -33,10 +33,47 @@
 //!   metrics.
 //! - [`study`] — batches of runs (reproduction of the reference, sweeps).
 //! - [`report`] — figures.
+//!
+//! The embedding API: [`Car`] (a preset with its plant and surrogates,
+//! built once), the [`Controller`] trait (implemented by [`mpc::Mpc`] and
+//! by [`controller::CarFollowing`]), the [`Road`] a controller reads, and
+//! [`ClosedLoop`] (the MPC behind a recorded lead, step by step).
+//!
+//! # Quick start
+//!
+//! Solve one MPC problem in the `ecodrive-ocp/1` format:
+//!
+//! ```
+//! use ecodrive::ocp::{solve::{solve_instance, SolveOptions}, OcpInstance};
+//!
+//! let text = std::fs::read_to_string("data/ocp_instances/cruise_12.json").unwrap();
+//! let instance = OcpInstance::from_json(&text)?;
+//! let solution = solve_instance(&instance, &SolveOptions::default(), None);
+//! assert!(solution.status.is_success());
+//! println!("J = {:.3} in {} iterations", solution.objective, solution.iterations);
+//! # Ok::<(), ecodrive::Error>(())
+//! ```
+//!
+//! Run one closed loop behind a shipped lead and summarise it:
+//!
+//! ```no_run
+//! use ecodrive::sim::{metrics::summarize, ClosedLoop, SimOptions};
+//!
+//! let car = ecodrive::Car::defaults()?;
+//! let scenario = ecodrive::scenario::load("analog-101")?;
+//! let result = ClosedLoop::new(&car, &scenario, SimOptions::default()).run();
+//! let summary = summarize(car.config(), car.plant(), &scenario, &result);
+//! println!("R_SOC {:.1} %, {} collisions", summary.r_soc_pct, summary.collisions);
+//! # Ok::<(), ecodrive::Error>(())
+//! ```
+//!
+//! Drive the controller from your own simulator loop: see [`controller`].
 #![warn(missing_docs)]
 
 pub mod baseline;
+pub mod car;
 pub mod config;
+pub mod controller;
 pub mod cycles;
 pub mod error;
 pub mod maps;
@@ -49,4 +86,8 @@ pub mod sim;
 pub mod solver;
 pub mod study;
 
+pub use car::Car;
+pub use controller::Controller;
 pub use error::Error;
+pub use scenario::{Road, Scenario};
+pub use sim::ClosedLoop;

@@ -1,22 +1,18 @@
 //! Issue #5: the closed-loop MPC on hand-made and shipped scenarios.
 
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::drivetrain::Surrogates;
-use ecodrive::models::Plant;
 use ecodrive::mpc::build::Measured;
 use ecodrive::mpc::prediction::Prediction;
-use ecodrive::mpc::{Mpc, MpcOptions, PlanSource};
+use ecodrive::mpc::{Fault, Mpc, MpcOptions, PlanSource};
 use ecodrive::scenario::{Scenario, Signal, SignalInterval, SignalState};
 use ecodrive::sim::metrics::summarize;
 use ecodrive::sim::{run, SimOptions};
+use ecodrive::Car;
+use ecodrive::Controller;
 use std::sync::Arc;
 
-fn setup(cfg: &VehicleConfig) -> (Plant, Surrogates) {
-    let plant = Plant::from_config(cfg).unwrap();
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
-    (plant, sur)
+fn setup(cfg: &VehicleConfig) -> Car {
+    Car::new(cfg.clone()).unwrap()
 }
 
 /// A lead that cruises, brakes to a stop, waits, and pulls away.
@@ -55,10 +51,11 @@ fn signal(id: &str, stop_line_m: f64, phases: &[(f64, f64, SignalState)]) -> Sig
 #[test]
 fn queued_lead_pulling_away_is_never_overlapped() {
     let cfg = VehicleConfig::builtin().unwrap();
-    let (plant, sur) = setup(&cfg);
+    let car = setup(&cfg);
+    let plant = car.plant();
     let sc = queue_scenario();
-    let res = run(&cfg, &plant, &sur, &sc, &SimOptions::default());
-    let s = summarize(&cfg, &plant, &sc, &res);
+    let res = run(&car, &sc, &SimOptions::default());
+    let s = summarize(&cfg, plant, &sc, &res);
     assert_eq!(s.collisions, 0);
     assert!(
         s.min_gap_m >= cfg.controller.gap_hard_min_m - 1e-6,
@@ -82,7 +79,7 @@ fn window_case(d_to_line: f64, v0: f64, green_left: f64, red_len: f64) -> (Strin
     cfg.controller.weights.w3 = 0.0;
     cfg.controller.weights.w4 = 0.0;
     cfg.controller.weights.w5 = 0.0;
-    let (plant, sur) = setup(&cfg);
+    let car = setup(&cfg);
     let mut sc = Scenario::from_speed_trace("free", &[0.0, 200.0], &[20.0, 20.0]).unwrap();
     let line = 500.0 + d_to_line;
     let g2 = green_left + red_len;
@@ -107,13 +104,15 @@ fn window_case(d_to_line: f64, v0: f64, green_left: f64, red_len: f64) -> (Strin
         t_front_nm: 10.0,
         t_rear_nm: 10.0,
     };
-    let mut mpc = Mpc::new(&cfg, &plant, &sur, MpcOptions::default());
+    let mut mpc = Mpc::new(&car, MpcOptions::default());
+    let road = sc.road();
     let labels = mpc
-        .instances(&sc, 0.0, &x, &pred)
+        .candidates(0.0, &x, &pred, &road)
         .into_iter()
-        .map(|(l, _)| l)
+        .map(|c| c.label)
         .collect();
-    let (plan, rec) = mpc.update(&sc, 0.0, &x, &pred);
+    let plan = mpc.update(0.0, &x, &pred, &road);
+    let rec = mpc.last_record().unwrap().clone();
     assert_eq!(plan.source, PlanSource::Mpc, "{rec:?}");
     (rec.chosen, labels)
 }
@@ -141,14 +140,20 @@ fn window_choice_waits_for_the_next_green_when_that_is_cheaper() {
 #[test]
 fn fallback_chain_shifted_plan_then_car_following() {
     let cfg = VehicleConfig::builtin().unwrap();
-    let (plant, sur) = setup(&cfg);
+    let car = setup(&cfg);
+    let plant = car.plant();
     let sc = queue_scenario();
-    let mut opts = SimOptions::default();
     // One failure: the shifted plan covers it. Then a long run of failures:
     // the plan runs out and the car-following law drives.
-    opts.mpc.inject_failures = std::iter::once(5).chain(20..45).collect();
-    let res = run(&cfg, &plant, &sur, &sc, &opts);
-    let s = summarize(&cfg, &plant, &sc, &res);
+    let opts = SimOptions {
+        faults: std::iter::once(5)
+            .chain(20..45)
+            .map(|i| (i, Fault::SolverFailure))
+            .collect(),
+        ..SimOptions::default()
+    };
+    let res = run(&car, &sc, &opts);
+    let s = summarize(&cfg, plant, &sc, &res);
     assert_eq!(res.updates[5].source, PlanSource::ShiftedPlan);
     assert_eq!(res.updates[20].source, PlanSource::ShiftedPlan);
     // The plan of update 19 covers 15 s: shifted until it runs out, then the law.
@@ -194,17 +199,18 @@ fn lying_prediction() -> SimOptions {
 #[test]
 fn safety_layer_brakes_when_the_prediction_lies() {
     let cfg = VehicleConfig::builtin().unwrap();
-    let (plant, sur) = setup(&cfg);
+    let car = setup(&cfg);
+    let plant = car.plant();
     let sc = queue_scenario();
     let mut opts = lying_prediction();
-    let res = run(&cfg, &plant, &sur, &sc, &opts);
-    let s = summarize(&cfg, &plant, &sc, &res);
+    let res = run(&car, &sc, &opts);
+    let s = summarize(&cfg, plant, &sc, &res);
     assert!(s.safety_interventions >= 1, "{s:?}");
     assert_eq!(s.collisions, 0, "min gap {}", s.min_gap_m);
     // Without the safety layer the same lie ends in a collision.
     opts.safety = false;
-    let res = run(&cfg, &plant, &sur, &sc, &opts);
-    let s = summarize(&cfg, &plant, &sc, &res);
+    let res = run(&car, &sc, &opts);
+    let s = summarize(&cfg, plant, &sc, &res);
     assert!(
         s.collisions >= 1 || s.min_gap_m < cfg.controller.gap_hard_min_m,
         "{s:?}"
@@ -217,10 +223,11 @@ fn metrics_on_a_hand_checkable_case() {
     // the same speed and just follows: the same-segment energies are close,
     // the gap stays near 40 m, nothing is crossed.
     let cfg = VehicleConfig::builtin().unwrap();
-    let (plant, sur) = setup(&cfg);
+    let car = setup(&cfg);
+    let plant = car.plant();
     let sc = Scenario::from_speed_trace("cruise", &[0.0, 60.0], &[15.0, 15.0]).unwrap();
-    let res = run(&cfg, &plant, &sur, &sc, &SimOptions::default());
-    let s = summarize(&cfg, &plant, &sc, &res);
+    let res = run(&car, &sc, &SimOptions::default());
+    let s = summarize(&cfg, plant, &sc, &res);
     assert_eq!((s.collisions, s.red_crossings), (0, 0));
     assert!((s.segment_m - 900.0).abs() < 1.0, "{}", s.segment_m);
     assert!(s.segment_complete);
@@ -332,12 +339,13 @@ fn skipping_updates_while_the_safety_layer_brakes_gives_the_same_run() {
     // The lying prediction of the test above: the safety layer brakes and
     // holds the brake behind the stopped lead for several updates.
     let cfg = VehicleConfig::builtin().unwrap();
-    let (plant, sur) = setup(&cfg);
+    let car = setup(&cfg);
+    let plant = car.plant();
     let sc = queue_scenario();
     let mut opts = lying_prediction();
-    let skipped = run(&cfg, &plant, &sur, &sc, &opts);
+    let skipped = run(&car, &sc, &opts);
     opts.solve_during_safety = true;
-    let solved = run(&cfg, &plant, &sur, &sc, &opts);
+    let solved = run(&car, &sc, &opts);
     assert!(skipped.updates_skipped_safety > 0, "no update was skipped");
     assert_eq!(solved.updates_skipped_safety, 0);
     assert_eq!(
@@ -369,8 +377,8 @@ fn skipping_updates_while_the_safety_layer_brakes_gives_the_same_run() {
         }
     }
     let (s1, s2) = (
-        summarize(&cfg, &plant, &sc, &skipped),
-        summarize(&cfg, &plant, &sc, &solved),
+        summarize(&cfg, plant, &sc, &skipped),
+        summarize(&cfg, plant, &sc, &solved),
     );
     assert_eq!(s1.r_soc_pct, s2.r_soc_pct);
     assert_eq!(s1.safety_steps, s2.safety_steps);
@@ -382,9 +390,10 @@ fn skipping_updates_while_the_safety_layer_brakes_gives_the_same_run() {
 /// of `sc` (s), and when that light last turned passable before (s).
 fn crossing_after_wait(sc: &Scenario, id: &str) -> (f64, f64) {
     let cfg = VehicleConfig::builtin().unwrap();
-    let (plant, sur) = setup(&cfg);
-    let res = run(&cfg, &plant, &sur, sc, &SimOptions::default());
-    let s = summarize(&cfg, &plant, sc, &res);
+    let car = setup(&cfg);
+    let plant = car.plant();
+    let res = run(&car, sc, &SimOptions::default());
+    let s = summarize(&cfg, plant, sc, &res);
     assert_eq!((s.collisions, s.red_crossings), (0, 0));
     let sig = sc.signals.iter().find(|g| g.id == id).expect("signal");
     let line = sig.stop_line_m;

@@ -1,7 +1,6 @@
 //! Issue #6: the prediction-noise models (SPEC §8) and their seeding.
 
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::Plant;
 use ecodrive::mpc::noise::{
     accel_noise, phase_shift, predictor, run_seed, update_rng, NoiseConfig, NoiseKind,
 };
@@ -9,6 +8,7 @@ use ecodrive::mpc::prediction::Prediction;
 use ecodrive::scenario::Scenario;
 use ecodrive::sim::metrics::summarize;
 use ecodrive::sim::{run, SimOptions};
+use ecodrive::Car;
 
 const DT: f64 = 0.1;
 const N: usize = 150;
@@ -196,12 +196,10 @@ fn draws_depend_only_on_the_run_seed_and_the_update_index() {
 #[test]
 fn noisy_closed_loop_replays_the_true_lead_and_stays_safe() {
     let cfg = VehicleConfig::builtin().unwrap();
-    let plant = Plant::from_config(&cfg).unwrap();
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let car = Car::new(cfg.clone()).unwrap();
+    let plant = car.plant();
     let sc = scenario();
-    let ideal_run = run(&cfg, &plant, &sur, &sc, &SimOptions::default());
+    let ideal_run = run(&car, &sc, &SimOptions::default());
     let noise = NoiseConfig {
         sigma_mps2: 0.75,
         mu_mps2: 0.0,
@@ -216,7 +214,7 @@ fn noisy_closed_loop_replays_the_true_lead_and_stays_safe() {
         )),
         ..SimOptions::default()
     };
-    let noisy = run(&cfg, &plant, &sur, &sc, &opts);
+    let noisy = run(&car, &sc, &opts);
     // The plant replays the true lead.
     let k = ideal_run.steps.len().min(noisy.steps.len());
     for i in 0..k {
@@ -228,7 +226,7 @@ fn noisy_closed_loop_replays_the_true_lead_and_stays_safe() {
         .iter()
         .zip(&noisy.steps)
         .any(|(a, b)| (a.ego_v_mps - b.ego_v_mps).abs() > 1e-3));
-    let s = summarize(&cfg, &plant, &sc, &noisy);
+    let s = summarize(&cfg, plant, &sc, &noisy);
     assert_eq!(s.collisions, 0);
     assert_eq!(s.red_crossings, 0);
     assert!(s.r_soc_pct.is_finite());

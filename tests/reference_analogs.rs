@@ -3,31 +3,21 @@
 //! docs/BENCHMARKS.md).
 
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::Plant;
 use ecodrive::sim::SimOptions;
 use ecodrive::study::run_all;
+use ecodrive::Car;
 
 #[test]
 fn analogs_save_energy_with_a_split_that_pays_and_stay_safe() {
     let cfg = VehicleConfig::builtin().unwrap();
-    let plant = Plant::from_config(&cfg).unwrap();
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let car = Car::new(cfg.clone()).unwrap();
     let scenarios: Vec<_> = ecodrive::scenario::builtin_names()
         .into_iter()
         .map(|n| ecodrive::scenario::load(n).unwrap())
         .filter(|s| s.reference_analog.is_some())
         .collect();
     assert_eq!(scenarios.len(), 4);
-    let out = run_all(
-        &cfg,
-        &plant,
-        &sur,
-        scenarios,
-        &SimOptions::default(),
-        &|_| {},
-    );
+    let out = run_all(&car, scenarios, &SimOptions::default(), &|_| {});
     for o in &out {
         let s = &o.summary;
         assert_eq!((s.collisions, s.red_crossings), (0, 0), "{}", s.scenario);

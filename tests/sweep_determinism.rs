@@ -2,13 +2,13 @@
 //! and shards merge into exactly the unsharded table.
 
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::Plant;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::scenario::Scenario;
 use ecodrive::study::sweep::{
     merge, read_dir, run_specs, write_dir, Cell, Grid, Manifest, Shard, SweepOptions, SweepRun,
     Table, MANIFEST_FORMAT,
 };
+use ecodrive::Car;
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
@@ -183,10 +183,7 @@ fn grid_files_are_checked() {
 #[test]
 fn results_do_not_depend_on_threads_or_shards() {
     let cfg = VehicleConfig::builtin().unwrap();
-    let plant = Plant::from_config(&cfg).unwrap();
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let car = Car::new(cfg.clone()).unwrap();
     let mut scenarios = BTreeMap::new();
     scenarios.insert("sweep-test".to_string(), Arc::new(scenario()));
     let g = grid();
@@ -197,7 +194,7 @@ fn results_do_not_depend_on_threads_or_shards() {
             .build()
             .unwrap();
         let specs = g.shard(shard);
-        pool.install(|| run_specs(&cfg, &plant, &sur, &scenarios, &specs, &opts, &|_| {}))
+        pool.install(|| run_specs(&car, &scenarios, &specs, &opts, &|_| {}))
     };
     let one = Table::from_runs(&go(1, Shard::ALL));
     let two = Table::from_runs(&go(2, Shard::ALL));

@@ -4,14 +4,13 @@
 use super::run::{sim_options, write_outputs};
 use anyhow::Context;
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::drivetrain::Surrogates;
-use ecodrive::models::Plant;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::study::run_all;
 use ecodrive::study::sweep::{
     reference_noise_configs, run_specs, write_dir, Grid, Manifest, Shard, SweepOptions, Table,
     MANIFEST_FORMAT, REFERENCE_NOISE_SCENARIO,
 };
+use ecodrive::Car;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -48,10 +47,8 @@ pub struct ReproduceArgs {
 /// Run `ecodrive reproduce`.
 pub fn run(cfg: &VehicleConfig, args: ReproduceArgs) -> anyhow::Result<ExitCode> {
     let t0 = Instant::now();
-    let plant = Plant::from_config(cfg)?;
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let car = Car::new(cfg.clone())?;
+    let plant = car.plant();
     let cycles = ecodrive::scenario::cycle_names();
     let mut scenarios = Vec::new();
     for name in ecodrive::scenario::builtin_names() {
@@ -70,7 +67,7 @@ pub fn run(cfg: &VehicleConfig, args: ReproduceArgs) -> anyhow::Result<ExitCode>
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let opts = sim_options(args.planned_split, false);
-    let outcomes = run_all(cfg, &plant, &sur, scenarios, &opts, &|s| {
+    let outcomes = run_all(&car, scenarios, &opts, &|s| {
         bar.set_message(format!("{} R_SOC {:.1} %", s.scenario, s.r_soc_pct));
         bar.inc(1);
     });
@@ -89,7 +86,7 @@ pub fn run(cfg: &VehicleConfig, args: ReproduceArgs) -> anyhow::Result<ExitCode>
     {
         let dir = args.out.join("runs").join(&o.scenario.name);
         write_outputs(&dir, &o.result, &o.summary)?;
-        ecodrive::report::run_plots::draw_all(&plant, &o.scenario, &o.result, &dir)?;
+        ecodrive::report::run_plots::draw_all(plant, &o.scenario, &o.result, &dir)?;
     }
     ecodrive::report::reproduce::distribution_figure(
         &outcomes,
@@ -103,7 +100,7 @@ pub fn run(cfg: &VehicleConfig, args: ReproduceArgs) -> anyhow::Result<ExitCode>
             .iter()
             .find(|o| o.scenario.name == REFERENCE_NOISE_SCENARIO)
             .map(|o| o.summary.r_soc_pct);
-        let (nmd, bad) = noise_study(cfg, &plant, &sur, &args, ideal)?;
+        let (nmd, bad) = noise_study(&car, &args, ideal)?;
         md.push_str(&nmd);
         bad_noise = bad;
     }
@@ -132,13 +129,12 @@ pub fn run(cfg: &VehicleConfig, args: ReproduceArgs) -> anyhow::Result<ExitCode>
 /// analog, `noise_seeds` seeds each. Returns the report section and the
 /// number of collisions + red crossings.
 fn noise_study(
-    cfg: &VehicleConfig,
-    plant: &Plant,
-    sur: &Surrogates,
+    car: &Car,
     args: &ReproduceArgs,
     ideal_r_soc_pct: Option<f64>,
 ) -> anyhow::Result<(String, u64)> {
     let t0 = Instant::now();
+    let cfg = car.config();
     let sc = ecodrive::scenario::load(REFERENCE_NOISE_SCENARIO)
         .with_context(|| format!("loading scenario `{REFERENCE_NOISE_SCENARIO}`"))?;
     let grid = Grid {
@@ -165,7 +161,7 @@ fn noise_study(
     };
     let mut scenarios = BTreeMap::new();
     scenarios.insert(sc.name.clone(), Arc::new(sc.clone()));
-    let runs = run_specs(cfg, plant, sur, &scenarios, &specs, &opts, &|r| {
+    let runs = run_specs(car, &scenarios, &specs, &opts, &|r| {
         bar.set_message(format!(
             "{} R_SOC {:.1} %",
             r.spec.noise.label(),

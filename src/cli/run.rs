@@ -3,9 +3,9 @@
 
 use anyhow::Context;
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::Plant;
 use ecodrive::sim::metrics::{summarize, Summary};
 use ecodrive::sim::{run, SimOptions, SimResult, SplitMode};
+use ecodrive::Car;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -110,15 +110,13 @@ pub fn write_outputs(dir: &Path, res: &SimResult, s: &Summary) -> anyhow::Result
 
 /// Run `ecodrive run`.
 pub fn run_cmd(cfg: &VehicleConfig, args: RunArgs) -> anyhow::Result<ExitCode> {
-    let plant = Plant::from_config(cfg)?;
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let car = Car::new(cfg.clone())?;
+    let plant = car.plant();
     let sc = ecodrive::scenario::load(&args.scenario)?;
     let mut opts = sim_options(args.planned_split, args.no_safety);
     opts.export_updates = args.export_ocp.clone();
-    let res = run(cfg, &plant, &sur, &sc, &opts);
-    let s = summarize(cfg, &plant, &sc, &res);
+    let res = run(&car, &sc, &opts);
+    let s = summarize(cfg, plant, &sc, &res);
     write_outputs(&args.out, &res, &s)?;
     for (k, label, inst) in &res.exported {
         let safe: String = label
@@ -131,7 +129,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: RunArgs) -> anyhow::Result<ExitCode> {
         println!("wrote {}", p.display());
     }
     if !args.no_figures {
-        ecodrive::report::run_plots::draw_all(&plant, &sc, &res, &args.out)?;
+        ecodrive::report::run_plots::draw_all(plant, &sc, &res, &args.out)?;
     }
     print_summary(&s);
     println!("wrote {}", args.out.display());

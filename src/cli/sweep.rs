@@ -5,12 +5,12 @@
 use super::run::sim_options;
 use anyhow::{bail, Context};
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::Plant;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::study::sweep::{
     markdown, merge, read_dir, run_specs, write_dir, Grid, Manifest, Shard, SweepOptions, Table,
     MANIFEST_FORMAT,
 };
+use ecodrive::Car;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -140,10 +140,7 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
         .build()
         .context("building the thread pool")?;
     let t0 = Instant::now();
-    let plant = Plant::from_config(cfg)?;
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let car = Car::new(cfg.clone())?;
     let mut scenarios = BTreeMap::new();
     for name in &grid.scenarios {
         let sc =
@@ -167,7 +164,7 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
         deterministic: !args.timed,
     };
     let runs = pool.install(|| {
-        run_specs(cfg, &plant, &sur, &scenarios, &specs, &opts, &|r| {
+        run_specs(&car, &scenarios, &specs, &opts, &|r| {
             bar.set_message(format!(
                 "{} {} #{}: R_SOC {:.1} %",
                 r.spec.scenario,

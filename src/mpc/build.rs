@@ -10,7 +10,7 @@ use crate::ocp::instance::{
     Battery, CarFollowing, Envelope, Horizon, Initial, Lead, Limits, Motor, MotorPoly, Motors,
     OcpInstance, OcpOptions, PolyKind, Vehicle, Weights,
 };
-use crate::scenario::Scenario;
+use crate::scenario::Road;
 
 /// The measured state at an update.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -121,7 +121,7 @@ pub fn build_instance(
     cfg: &VehicleConfig,
     plant: &Plant,
     sur: &Surrogates,
-    sc: &Scenario,
+    road: &Road,
     x: &Measured,
     pred: &Prediction,
     positions: &[f64],
@@ -135,18 +135,18 @@ pub fn build_instance(
     let v_lim = c.v_max_mps;
     let mut v_max = Vec::with_capacity(n + 1);
     let mut grade = Vec::with_capacity(n);
-    let mut lim_so_far = sc.speed_limit_at(x.d_m).min(v_lim);
+    let mut lim_so_far = road.speed_limit_at(x.d_m).min(v_lim);
     for k in 0..=n {
         let d_k = positions.get(k).copied().unwrap_or(x.d_m).max(x.d_m);
         let d_lim = d_k.max(x.d_m + k as f64 * dt);
-        lim_so_far = lim_so_far.min(sc.speed_limit_at(d_lim).min(v_lim));
+        lim_so_far = lim_so_far.min(road.speed_limit_at(d_lim).min(v_lim));
         // A lower limit ahead (a turn) is approached along the braking
         // envelope at 80 % of |a_min|: the bound never asks for a speed drop
         // the car cannot make, whatever the position guess.
         let reachable = x.v_mps + 0.8 * c.a_min_mps2 * k as f64 * dt;
         v_max.push(lim_so_far.max(reachable).max(0.0));
         if k < n {
-            grade.push(sc.grade_at(d_k));
+            grade.push(road.grade_at(d_k));
         }
     }
     let mut inst = OcpInstance {

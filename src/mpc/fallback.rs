@@ -5,7 +5,7 @@
 
 use crate::config::VehicleConfig;
 use crate::models::{Plant, PlantInput};
-use crate::scenario::{Scenario, SignalState};
+use crate::scenario::{Road, SignalState};
 
 /// Acceleration of the car-following law, m/s².
 ///
@@ -30,7 +30,7 @@ pub fn idm_accel(cfg: &VehicleConfig, v_mps: f64, gap_m: f64, v_lead_mps: f64) -
 pub fn car_following_input(
     cfg: &VehicleConfig,
     plant: &Plant,
-    sc: &Scenario,
+    road: &Road,
     t_s: f64,
     d_m: f64,
     v_mps: f64,
@@ -41,7 +41,7 @@ pub fn car_following_input(
     // A stop line ahead that is not green, and that the car can still stop
     // before at the controller's deceleration bound, acts as a stopped car.
     let decel = -cfg.controller.a_min_mps2;
-    for s in &sc.signals {
+    for s in &road.signals {
         let dist = s.stop_line_m - d_m;
         if dist <= 0.0 || dist > 200.0 {
             continue;
@@ -55,7 +55,7 @@ pub fn car_following_input(
             ));
         }
     }
-    let grade = sc.grade_at(d_m);
+    let grade = road.grade_at(d_m);
     let force = plant.vehicle.required_force_n(v_mps, a, grade);
     if force < 0.0 && v_mps < STANDSTILL_BRAKE_MPS {
         // Near standstill the law brakes with the friction brake: a

@@ -16,24 +16,20 @@ pub mod noise;
 pub mod prediction;
 pub mod windows;
 
-use crate::config::VehicleConfig;
-use crate::models::drivetrain::Surrogates;
-use crate::models::{Plant, PlantInput};
+use crate::car::Car;
+use crate::models::PlantInput;
 use crate::ocp::solve::{
-    initial_guess, shift_for, solve_instance_with, to_trajectory, OcpWorkspace, PrimalDual,
-    SolveOptions,
+    initial_guess, shift_for, solve_instance_with, to_trajectory, OcpResult, OcpWorkspace,
+    PrimalDual, SolveOptions,
 };
 use crate::ocp::OcpInstance;
-use crate::scenario::Scenario;
-use build::{build_instance, Measured};
-use prediction::Prediction;
+use crate::scenario::Road;
+use build::build_instance;
+pub use build::Measured;
+pub use prediction::Prediction;
 use serde::Serialize;
 use std::time::Instant;
 use windows::{candidates, Choice, Kinematics};
-
-/// A candidate's choice per intersection: (signal index, opening time s
-/// of the window crossed, or `None` for "later").
-type Choices = Vec<(usize, Option<f64>)>;
 
 /// Largest constraint violation (own units) of a plan the controller
 /// accepts from a solve that did not converge.
@@ -56,10 +52,115 @@ pub enum PlanSource {
 pub struct Plan {
     /// Time of the plan's first step, s.
     pub t0_s: f64,
-    /// Planned inputs per step (empty for the car-following law).
+    /// Planned inputs per step of `dt_s` (empty when the car-following law
+    /// drives, which is evaluated step by step on the measured state).
     pub inputs: Vec<PlantInput>,
+    /// Planned front-bumper positions at the steps' starts, k = 0..=n, m
+    /// (empty when no trajectory was planned: car-following law, or a
+    /// shifted plan).
+    pub positions_m: Vec<f64>,
+    /// Planned speeds at the steps' starts, k = 0..=n, m/s (as
+    /// `positions_m`).
+    pub speeds_mps: Vec<f64>,
     /// Origin of the plan.
     pub source: PlanSource,
+}
+
+/// A fault to inject at one MPC update, for robustness studies: the
+/// controller must still complete the run through its fallback chain and
+/// count the fallback ([`Mpc::inject_fault`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum Fault {
+    /// Every candidate's solve is treated as failed (status
+    /// `injected_failure`).
+    SolverFailure,
+}
+
+/// A candidate's window choice per intersection, in route order: the
+/// signal's id and the opening time (s) of the window crossed, or `None`
+/// for "later". Candidates are told apart across updates by these choices.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct WindowChoices(pub Vec<(String, Option<f64>)>);
+
+impl WindowChoices {
+    /// Whether every intersection is crossed (no "later").
+    pub fn crosses_all(&self) -> bool {
+        self.0.iter().all(|(_, c)| c.is_some())
+    }
+
+    /// Whether some intersection is decided differently from `other`
+    /// (crossed in another window, or crossed in one and waited in the
+    /// other).
+    pub fn conflicts_with(&self, other: &WindowChoices) -> bool {
+        self.0
+            .iter()
+            .any(|(j, c)| other.0.iter().any(|(i, pc)| i == j && pc != c))
+    }
+}
+
+/// One signal-window candidate of an update: its choices, a readable
+/// label (e.g. `S3@42s|S4:later`) and its OCP.
+#[derive(Debug, Clone)]
+pub struct CandidateOcp {
+    /// Label for reports.
+    pub label: String,
+    /// The window choices (the candidate's identity).
+    pub choices: WindowChoices,
+    /// The OCP of this candidate.
+    pub instance: OcpInstance,
+}
+
+/// What one candidate's solve gave, for observers.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CandidateRecord {
+    /// Update time, s.
+    pub t_s: f64,
+    /// Candidate label.
+    pub label: String,
+    /// Warm-started from its own previous solution.
+    pub own_warm_start: bool,
+    /// Interior-point iterations (all phases, retries included).
+    pub iterations: usize,
+    /// Interior-point solves (phases).
+    pub phases: usize,
+    /// Solver status.
+    pub status: String,
+    /// Objective of the returned point.
+    pub objective: f64,
+    /// Largest constraint violation of the returned point.
+    pub max_violation: f64,
+    /// The point is a usable plan (converged, or feasible).
+    pub usable: bool,
+}
+
+/// Receives the controller's records as they happen: every candidate solve
+/// and every finished update. Implement it to log, count or plot; the
+/// library itself never prints.
+pub trait MpcObserver: Send {
+    /// A candidate was solved.
+    fn candidate(&mut self, _record: &CandidateRecord) {}
+    /// An update finished.
+    fn update(&mut self, _record: &UpdateRecord) {}
+}
+
+/// An observer that keeps every record.
+#[derive(Debug, Clone, Default)]
+pub struct RecordingObserver {
+    /// Candidate solves in order.
+    pub candidates: Vec<CandidateRecord>,
+    /// Updates in order.
+    pub updates: Vec<UpdateRecord>,
+}
+
+impl MpcObserver for RecordingObserver {
+    fn candidate(&mut self, record: &CandidateRecord) {
+        self.candidates.push(record.clone());
+    }
+    fn update(&mut self, record: &UpdateRecord) {
+        self.updates.push(record.clone());
+    }
 }
 
 impl Plan {
@@ -118,8 +219,6 @@ pub struct MpcOptions {
     /// The same for each candidate solved after the first one (SPEC §11.3:
     /// a losing candidate must not cost seconds).
     pub secondary_max_iter: usize,
-    /// Test hook: updates (by index) whose solve is treated as failed.
-    pub inject_failures: Vec<usize>,
 }
 
 impl Default for MpcOptions {
@@ -144,121 +243,136 @@ impl Default for MpcOptions {
             },
             first_max_iter: 60,
             secondary_max_iter: 25,
-            inject_failures: Vec::new(),
         }
     }
 }
 
-/// The MPC controller.
-pub struct Mpc<'a> {
-    cfg: &'a VehicleConfig,
-    plant: &'a Plant,
-    surrogates: &'a Surrogates,
+/// The eco-driving MPC (see the module docs). It implements
+/// [`crate::Controller`]; [`Mpc::last_record`] tells what the last update
+/// did.
+///
+/// ```
+/// use ecodrive::mpc::{Measured, Mpc, MpcOptions, Prediction};
+/// use ecodrive::{Car, Controller, Road};
+///
+/// let car = Car::defaults()?;
+/// let mut mpc = Mpc::new(&car, MpcOptions::default());
+/// let n = car.config().horizon_steps();
+/// let dt = car.config().controller.dt_s;
+/// // A lead 30 m ahead cruising at 12 m/s; no signals, flat road.
+/// let lead = Prediction::constant_speed(30.0, 12.0, n, dt);
+/// let now = Measured { d_m: 0.0, v_mps: 12.0, soc: 0.8, t_front_nm: 20.0, t_rear_nm: 20.0 };
+/// let plan = mpc.update(0.0, &now, &lead, &Road::default());
+/// assert_eq!(plan.inputs.len(), n);
+/// assert_eq!(mpc.last_record().unwrap().status, "optimal");
+/// # Ok::<(), ecodrive::Error>(())
+/// ```
+pub struct Mpc {
+    car: Car,
     opts: MpcOptions,
+    /// The chosen plan's primal–dual point (warm start of new candidates).
     warm: Option<PrimalDual>,
     /// The previous update's solutions of every candidate that produced a
-    /// usable plan, by candidate label: a candidate that was solved last
-    /// time starts from its own shifted solution, not the chosen one's.
-    warm_by_label: Vec<(String, PrimalDual)>,
+    /// usable plan: a candidate that was solved last time starts from its
+    /// own shifted solution, not the chosen one's.
+    warm_by_choices: Vec<(WindowChoices, PrimalDual)>,
     ws: OcpWorkspace,
     plan: Option<Plan>,
     /// Positions of the last successful plan: (its time s, d_k m).
     plan_positions: Option<(f64, Vec<f64>)>,
-    last_choice: Option<String>,
-    /// The choices of `last_choice`; empty after an update that fell back
-    /// (its new candidates start from the least violating attempt, with no
-    /// choices to compare), while `last_choice` keeps the old label.
-    last_choices: Choices,
-    updates: usize,
-    /// The last update's OCP instance of the chosen candidate (for export).
-    pub last_instance: Option<OcpInstance>,
+    /// The window choices of the last chosen plan (`None` before the first
+    /// plan and after a reset).
+    last_choice: Option<WindowChoices>,
+    /// The choices new candidates are compared with; empty after an update
+    /// that fell back (its new candidates start from the least violating
+    /// attempt, with no choices to compare), while `last_choice` keeps the
+    /// old ones.
+    compare_choices: WindowChoices,
+    fault: Option<Fault>,
+    observer: Option<Box<dyn MpcObserver>>,
+    last_record: Option<UpdateRecord>,
+    last_instance: Option<OcpInstance>,
 }
 
-impl<'a> Mpc<'a> {
-    /// A controller for `cfg` driving `plant`, planning with `surrogates`.
-    pub fn new(
-        cfg: &'a VehicleConfig,
-        plant: &'a Plant,
-        surrogates: &'a Surrogates,
-        opts: MpcOptions,
-    ) -> Self {
+/// A solved candidate kept while an update compares them.
+struct Attempt {
+    candidate: CandidateOcp,
+    result: OcpResult,
+}
+
+impl Mpc {
+    /// A controller for `car` (the car's plant is what it measures; its
+    /// surrogates are what it plans with).
+    pub fn new(car: &Car, opts: MpcOptions) -> Self {
         Self {
-            cfg,
-            plant,
-            surrogates,
+            car: car.clone(),
             opts,
             warm: None,
-            warm_by_label: Vec::new(),
+            warm_by_choices: Vec::new(),
             ws: OcpWorkspace::default(),
             plan: None,
             plan_positions: None,
             last_choice: None,
-            last_choices: Vec::new(),
-            updates: 0,
+            compare_choices: WindowChoices::default(),
+            fault: None,
+            observer: None,
+            last_record: None,
             last_instance: None,
         }
     }
 
-    /// Count an update that the closed loop skipped (the safety layer was
-    /// braking): keeps the update indices of `MpcOptions::inject_failures`
-    /// aligned with the schedule.
-    pub fn skip_update(&mut self) {
-        self.updates += 1;
+    /// Send every candidate and update record to `observer` from now on.
+    pub fn set_observer(&mut self, observer: Box<dyn MpcObserver>) {
+        self.observer = Some(observer);
     }
 
-    /// Run update number `index` now (an update the closed loop skipped
-    /// and needs after all, [`crate::sim`]): the same as [`Mpc::update`]
-    /// with the update counter at `index` (for `inject_failures`).
-    pub fn replay_update(
-        &mut self,
-        index: usize,
-        sc: &Scenario,
-        t_s: f64,
-        x: &Measured,
-        pred: &Prediction,
-    ) -> (Plan, UpdateRecord) {
-        let now = self.updates;
-        self.updates = index;
-        let out = self.update(sc, t_s, x, pred);
-        self.updates = now;
-        out
+    /// Take the observer back.
+    pub fn take_observer(&mut self) -> Option<Box<dyn MpcObserver>> {
+        self.observer.take()
+    }
+
+    /// Inject `fault` into the next update only (robustness studies).
+    pub fn inject_fault(&mut self, fault: Fault) {
+        self.fault = Some(fault);
+    }
+
+    /// The car.
+    pub fn car(&self) -> &Car {
+        &self.car
+    }
+
+    /// The record of the last update.
+    pub fn last_record(&self) -> Option<&UpdateRecord> {
+        self.last_record.as_ref()
+    }
+
+    /// The OCP of the candidate chosen at the last update that found a plan.
+    pub fn last_instance(&self) -> Option<&OcpInstance> {
+        self.last_instance.as_ref()
     }
 
     /// Forget the warm start and the plan (after a safety intervention).
     pub fn reset(&mut self) {
         self.warm = None;
-        self.warm_by_label.clear();
+        self.warm_by_choices.clear();
         self.plan = None;
         self.plan_positions = None;
         self.last_choice = None;
-        self.last_choices.clear();
+        self.compare_choices = WindowChoices::default();
     }
 
-    /// The OCP instances of all candidates at an update (for export/tests).
-    pub fn instances(
+    /// The signal-window candidates of an update at `t_s` with their OCPs,
+    /// earliest crossing first, "later" last.
+    pub fn candidates(
         &self,
-        sc: &Scenario,
         t_s: f64,
         x: &Measured,
         pred: &Prediction,
-    ) -> Vec<(String, OcpInstance)> {
-        self.candidate_instances(sc, t_s, x, pred)
-            .into_iter()
-            .map(|(label, _, inst)| (label, inst))
-            .collect()
-    }
-
-    /// [`Mpc::instances`] with each candidate's choices: (signal index,
-    /// opening time s of the window crossed, or `None` for "later").
-    fn candidate_instances(
-        &self,
-        sc: &Scenario,
-        t_s: f64,
-        x: &Measured,
-        pred: &Prediction,
-    ) -> Vec<(String, Choices, OcpInstance)> {
-        let c = &self.cfg.controller;
-        let n = self.cfg.horizon_steps();
+        road: &Road,
+    ) -> Vec<CandidateOcp> {
+        let cfg = self.car.config();
+        let c = &cfg.controller;
+        let n = cfg.horizon_steps();
         let kin = Kinematics {
             d0: x.d_m,
             v0: x.v_mps,
@@ -266,59 +380,51 @@ impl<'a> Mpc<'a> {
             accel: c.a_max_mps2,
             v_max: c.v_max_mps,
         };
-        let mut cands = candidates(
-            sc,
-            t_s,
-            n,
-            c.dt_s,
-            &kin,
-            &pred.rear_m,
-            c.gap_hard_min_m,
-            c.yellow_is_red,
-        );
-        if cands.is_empty() {
-            // Dilemma zone: no window is reachable with yellow as red; allow
-            // crossing on yellow (never on red).
-            cands = candidates(
-                sc,
+        let screen = |yellow_is_red: bool| {
+            candidates(
+                road,
                 t_s,
                 n,
                 c.dt_s,
                 &kin,
                 &pred.rear_m,
                 c.gap_hard_min_m,
-                false,
-            );
+                yellow_is_red,
+            )
+        };
+        let mut cands = screen(c.yellow_is_red);
+        if cands.is_empty() {
+            // Dilemma zone: no window is reachable with yellow as red; allow
+            // crossing on yellow (never on red).
+            cands = screen(false);
         }
         let positions = self.guess_positions(t_s, x, n, c.dt_s);
         cands
             .iter()
-            .map(|cand| {
-                (
-                    cand.label(sc),
+            .map(|cand| CandidateOcp {
+                label: cand.label(road),
+                choices: WindowChoices(
                     cand.choices
                         .iter()
-                        .map(|(i, _, c)| {
-                            (
-                                *i,
-                                match c {
-                                    Choice::Cross(w) => Some(w.start_s),
-                                    Choice::Later => None,
-                                },
-                            )
+                        .map(|(i, _, ch)| {
+                            let open = match ch {
+                                Choice::Cross(w) => Some(w.start_s),
+                                Choice::Later => None,
+                            };
+                            (road.signals[*i].id.clone(), open)
                         })
                         .collect(),
-                    build_instance(
-                        self.cfg,
-                        self.plant,
-                        self.surrogates,
-                        sc,
-                        x,
-                        pred,
-                        &positions,
-                        (&cand.upper, &cand.lower),
-                    ),
-                )
+                ),
+                instance: build_instance(
+                    cfg,
+                    self.car.plant(),
+                    self.car.surrogates(),
+                    road,
+                    x,
+                    pred,
+                    &positions,
+                    (&cand.upper, &cand.lower),
+                ),
             })
             .collect()
     }
@@ -354,92 +460,102 @@ impl<'a> Mpc<'a> {
         (0..=n).map(|k| x.d_m + x.v_mps * k as f64 * dt).collect()
     }
 
-    /// One MPC update at time `t_s` from the measured state `x`.
-    pub fn update(
-        &mut self,
-        sc: &Scenario,
-        t_s: f64,
-        x: &Measured,
-        pred: &Prediction,
-    ) -> (Plan, UpdateRecord) {
-        let t0 = Instant::now();
-        let c = &self.cfg.controller;
-        let shift_steps = (c.update_interval_s / c.dt_s).round() as usize;
-        let prev = self.warm.take();
-        let prev_by_label = std::mem::take(&mut self.warm_by_label);
-        let inject = self.opts.inject_failures.contains(&self.updates);
-        self.updates += 1;
-        let mut best: Option<(
-            f64,
-            String,
-            Choices,
-            crate::ocp::solve::OcpResult,
-            OcpInstance,
-        )> = None;
-        let mut least_bad: Option<(f64, String, crate::ocp::solve::OcpResult, OcpInstance)> = None;
-        let (mut iterations, mut n_cand) = (0, 0);
-        let mut last_status = String::from("no_candidate");
-        let mut cands = self.candidate_instances(sc, t_s, x, pred);
-        // Candidates come earliest crossing first, "later" last. The
-        // previous choice goes first when it is a crossing (the likeliest
-        // winner, and the warm start fits it best); a previous "wait" does
-        // not, so that a window opening gets the full budget.
-        if let Some(prev) = self.last_choice.as_deref().filter(|p| !p.contains("later")) {
-            if let Some(i) = cands.iter().position(|(l, _, _)| l == prev) {
+    /// The candidates in solve order: the previous choice goes first when
+    /// it crosses every intersection (the likeliest winner, and the warm
+    /// start fits it best); a previous "wait" does not, so that a window
+    /// opening gets the full budget.
+    fn solve_order(&self, mut cands: Vec<CandidateOcp>) -> Vec<CandidateOcp> {
+        if let Some(prev) = self.last_choice.as_ref().filter(|p| p.crosses_all()) {
+            if let Some(i) = cands.iter().position(|c| c.choices == *prev) {
                 let c = cands.remove(i);
                 cands.insert(0, c);
             }
         }
+        cands
+    }
+
+    /// The warm start of `cand`: its own previous solution if it was solved
+    /// at the last update, else the chosen plan's; shifted by the update
+    /// interval, its tail re-simulated with this instance's dynamics.
+    ///
+    /// A candidate that decides an intersection differently from the
+    /// previous plan (cross instead of wait, or another window) starts cold
+    /// when the shifted previous plan violates its constraints more than
+    /// the cold guess does.
+    fn warm_start(
+        &self,
+        cand: &CandidateOcp,
+        prev: Option<&PrimalDual>,
+        prev_by_choices: &[(WindowChoices, PrimalDual)],
+        compare: &WindowChoices,
+        shift_steps: usize,
+    ) -> (Option<PrimalDual>, bool) {
+        let inst = &cand.instance;
+        let own = prev_by_choices
+            .iter()
+            .find(|(c, _)| *c == cand.choices)
+            .map(|(_, pd)| pd);
+        let mut warm = own.or(prev).map(|pd| shift_for(inst, pd, shift_steps));
+        if own.is_none() && cand.choices.conflicts_with(compare) {
+            if let Some(w) = &warm {
+                let viol = |w: &[Vec<f64>]| inst.evaluate(&to_trajectory(inst, w)).max_violation;
+                // both below the feasibility tolerance is a tie (kept warm):
+                // the rest is round-off
+                if viol(&initial_guess(inst)).max(FEASIBILITY_TOL) < viol(&w.w) {
+                    warm = None;
+                }
+            }
+        }
+        (warm, own.is_some())
+    }
+
+    /// One MPC update at time `t_s` from the measured state `x`: the plan
+    /// and what happened.
+    fn plan_update(
+        &mut self,
+        t_s: f64,
+        x: &Measured,
+        pred: &Prediction,
+        road: &Road,
+    ) -> (Plan, UpdateRecord) {
+        let t0 = Instant::now();
+        let cfg = self.car.config().clone();
+        let c = &cfg.controller;
+        let shift_steps = (c.update_interval_s / c.dt_s).round() as usize;
+        let prev = self.warm.take();
+        let prev_by_choices = std::mem::take(&mut self.warm_by_choices);
+        let fault = self.fault.take();
+        let mut best: Option<Attempt> = None;
+        let mut least_bad: Option<Attempt> = None;
+        let (mut iterations, mut n_cand, mut pruned) = (0, 0, 0);
+        let mut last_status = String::from("no_candidate");
+        let cands = self.solve_order(self.candidates(t_s, x, pred, road));
         let mut first = self.opts.solve.clone();
         first.max_total_iter = first.max_total_iter.min(self.opts.first_max_iter);
         let mut secondary = self.opts.solve.clone();
         secondary.max_total_iter = secondary.max_total_iter.min(self.opts.secondary_max_iter);
-        let mut pruned = 0;
-        let last_choices = std::mem::take(&mut self.last_choices);
-        for (i, (label, choices, inst)) in cands.into_iter().enumerate() {
+        let compare = std::mem::take(&mut self.compare_choices);
+        for (i, cand) in cands.into_iter().enumerate() {
             // SPEC §11.3: a candidate whose objective cannot get below the
             // best plan found so far is not solved (the bound is rigorous,
             // so this never changes the choice).
             if let Some(b) = &best {
-                if inst.objective_lower_bound() >= b.0 {
+                if cand.instance.objective_lower_bound() >= b.result.objective {
                     pruned += 1;
                     continue;
                 }
             }
             n_cand += 1;
             let opts = if i == 0 { &first } else { &secondary };
-            // The previous solution shifted by the update interval, its tail
-            // re-simulated with this instance's dynamics.
-            let own = prev_by_label
-                .iter()
-                .find(|(l, _)| *l == label)
-                .map(|(_, pd)| pd);
-            let mut warm = own
-                .or(prev.as_ref())
-                .map(|pd| shift_for(&inst, pd, shift_steps));
-            // A candidate that decides an intersection differently from
-            // the previous plan (cross instead of wait, or another window)
-            // starts cold when the shifted previous plan violates its
-            // constraints more than the cold guess. When introduced (objective
-            // scaling 100) it got corridor-lead24's car through a green it
-            // had sat through; since the OCP's scaling of 10 it changes no
-            // shipped result and stays as a guard (docs/CONTROLLER.md,
-            // "Warm starts per candidate").
-            let conflicts = choices
-                .iter()
-                .any(|(j, c)| last_choices.iter().any(|(i, pc)| i == j && pc != c));
-            if own.is_none() && conflicts {
-                if let Some(w) = &warm {
-                    let viol =
-                        |w: &[Vec<f64>]| inst.evaluate(&to_trajectory(&inst, w)).max_violation;
-                    // both below the feasibility tolerance is a tie (kept
-                    // warm): the rest is round-off
-                    if viol(&initial_guess(&inst)).max(FEASIBILITY_TOL) < viol(&w.w) {
-                        warm = None;
-                    }
-                }
-            }
-            let mut res = solve_instance_with(&mut self.ws, &inst, opts, warm.as_ref());
+            let (warm, own_warm) = self.warm_start(
+                &cand,
+                prev.as_ref(),
+                &prev_by_choices,
+                &compare,
+                shift_steps,
+            );
+            let inst = &cand.instance;
+            let mut res = solve_instance_with(&mut self.ws, inst, opts, warm.as_ref());
             // The warm start carries the previous plan's torque sign pattern;
             // for a different window (stop instead of go) it can be the wrong
             // quadrant. A warm solve that fails is retried cold.
@@ -452,41 +568,56 @@ impl<'a> Mpc<'a> {
                 iterations += res.iterations;
                 let mut retry = first.clone();
                 retry.max_total_iter -= res.iterations;
-                res = solve_instance_with(&mut self.ws, &inst, &retry, None);
+                res = solve_instance_with(&mut self.ws, inst, &retry, None);
             }
             iterations += res.iterations;
-            if std::env::var_os("ECODRIVE_MPC_TRACE").is_some() {
-                eprintln!(
-                    "MPC t {t_s:.1} cand {label} own_warm {} it {} phases {} status {} J {:.4} viol {:.1e}",
-                    own.is_some(),
-                    res.iterations,
-                    res.phases,
-                    res.status.as_str(),
-                    res.objective,
-                    res.max_violation
-                );
-            }
             last_status = res.status.as_str().to_string();
             // A feasible point is a usable plan even when the solver stopped
             // on its iteration budget (the budget of the secondary
             // candidates, or of a hard instance): rank it by its objective.
-            let usable = res.status.is_success() || res.max_violation <= FEASIBILITY_TOL;
-            if usable && !inject {
-                self.warm_by_label
-                    .push((label.clone(), res.primal_dual.clone()));
-                if best.as_ref().is_none_or(|b| res.objective < b.0) {
-                    best = Some((res.objective, label, choices, res, inst));
+            let usable = (res.status.is_success() || res.max_violation <= FEASIBILITY_TOL)
+                && fault.is_none();
+            if let Some(obs) = self.observer.as_mut() {
+                obs.candidate(&CandidateRecord {
+                    t_s,
+                    label: cand.label.clone(),
+                    own_warm_start: own_warm,
+                    iterations: res.iterations,
+                    phases: res.phases,
+                    status: last_status.clone(),
+                    objective: res.objective,
+                    max_violation: res.max_violation,
+                    usable,
+                });
+            }
+            if usable {
+                self.warm_by_choices
+                    .push((cand.choices.clone(), res.primal_dual.clone()));
+                if best
+                    .as_ref()
+                    .is_none_or(|b| res.objective < b.result.objective)
+                {
+                    best = Some(Attempt {
+                        candidate: cand,
+                        result: res,
+                    });
                 }
-            } else if least_bad.as_ref().is_none_or(|b| res.max_violation < b.0) {
-                least_bad = Some((res.max_violation, label, res, inst));
+            } else if least_bad
+                .as_ref()
+                .is_none_or(|b| res.max_violation < b.result.max_violation)
+            {
+                least_bad = Some(Attempt {
+                    candidate: cand,
+                    result: res,
+                });
             }
         }
         let solve_time_s = t0.elapsed().as_secs_f64();
         let (plan, status, chosen, objective, hard_gap_infeasible) = match best {
-            Some((obj, label, choices, res, inst)) => {
+            Some(Attempt { candidate, result }) => {
                 let plan = Plan {
                     t0_s: t_s,
-                    inputs: res
+                    inputs: result
                         .traj
                         .u
                         .iter()
@@ -496,30 +627,31 @@ impl<'a> Mpc<'a> {
                             brake_n: u[2],
                         })
                         .collect(),
+                    positions_m: result.traj.x.iter().map(|s| s[0]).collect(),
+                    speeds_mps: result.traj.x.iter().map(|s| s[1]).collect(),
                     source: PlanSource::Mpc,
                 };
-                self.warm = Some(res.primal_dual.clone());
-                self.plan_positions = Some((t_s, res.traj.x.iter().map(|s| s[0]).collect()));
-                let violated = hard_gap_violated(&inst, &res.traj, c.gap_hard_min_m);
-                self.last_instance = Some(inst);
-                self.last_choice = Some(label.clone());
-                self.last_choices = choices;
-                (plan, res.status.as_str().to_string(), label, obj, violated)
+                self.warm = Some(result.primal_dual.clone());
+                self.plan_positions = Some((t_s, plan.positions_m.clone()));
+                let violated =
+                    hard_gap_violated(&candidate.instance, &result.traj, c.gap_hard_min_m);
+                self.last_instance = Some(candidate.instance);
+                self.last_choice = Some(candidate.choices.clone());
+                self.compare_choices = candidate.choices;
+                let status = result.status.as_str().to_string();
+                (plan, status, candidate.label, result.objective, violated)
             }
             None => {
                 // The next update's new candidates start from the least
-                // violating attempt with no choices to compare (`last_choices`
-                // stays empty). Comparing against the attempt's choices or the
-                // applied plan's instead was measured worse on corridor-lead24
-                // (`4191f5e`: 6 and 38 fallbacks instead of 2).
-                self.warm = least_bad.as_ref().map(|b| b.2.primal_dual.clone());
-                let hard_gap = least_bad
-                    .as_ref()
-                    .is_some_and(|b| hard_gap_violated(&b.3, &b.2.traj, c.gap_hard_min_m));
-                let status = if inject {
-                    "injected_failure".to_string()
-                } else {
-                    last_status
+                // violating attempt with no choices to compare
+                // (`compare_choices` stays empty; docs/CONTROLLER.md).
+                self.warm = least_bad.as_ref().map(|b| b.result.primal_dual.clone());
+                let hard_gap = least_bad.as_ref().is_some_and(|b| {
+                    hard_gap_violated(&b.candidate.instance, &b.result.traj, c.gap_hard_min_m)
+                });
+                let status = match fault {
+                    Some(Fault::SolverFailure) => "injected_failure".to_string(),
+                    None => last_status,
                 };
                 // Fallback 1: the previous plan shifted, if it still covers an interval.
                 let dt = c.dt_s;
@@ -529,12 +661,16 @@ impl<'a> Mpc<'a> {
                         .then(|| Plan {
                             t0_s: t_s,
                             inputs: p.inputs[k0..].to_vec(),
+                            positions_m: Vec::new(),
+                            speeds_mps: Vec::new(),
                             source: PlanSource::ShiftedPlan,
                         })
                 });
                 let plan = fallback.unwrap_or(Plan {
                     t0_s: t_s,
                     inputs: Vec::new(),
+                    positions_m: Vec::new(),
+                    speeds_mps: Vec::new(),
                     source: PlanSource::CarFollowing,
                 });
                 (plan, status, "fallback".to_string(), f64::NAN, hard_gap)
@@ -562,7 +698,32 @@ impl<'a> Mpc<'a> {
             source: plan.source,
             hard_gap_infeasible,
         };
+        if let Some(obs) = self.observer.as_mut() {
+            obs.update(&rec);
+        }
         (plan, rec)
+    }
+}
+
+impl crate::Controller for Mpc {
+    fn update(
+        &mut self,
+        t_s: f64,
+        measured: &Measured,
+        prediction: &Prediction,
+        road: &Road,
+    ) -> Plan {
+        let (plan, rec) = self.plan_update(t_s, measured, prediction, road);
+        self.last_record = Some(rec);
+        plan
+    }
+
+    fn reset(&mut self) {
+        Mpc::reset(self);
+    }
+
+    fn last_record(&self) -> Option<&UpdateRecord> {
+        self.last_record.as_ref()
     }
 }
 

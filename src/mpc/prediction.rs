@@ -51,3 +51,15 @@ impl Prediction {
         p
     }
 }
+
+impl Prediction {
+    /// A lead whose rear bumper is at `rear0_m` now and that keeps
+    /// `v_mps` over `n` steps of `dt_s` (the constant-speed predictor).
+    pub fn constant_speed(rear0_m: f64, v_mps: f64, n: usize, dt_s: f64) -> Self {
+        Self {
+            rear_m: (0..=n).map(|k| rear0_m + v_mps * k as f64 * dt_s).collect(),
+            v_mps: vec![v_mps; n + 1],
+            a_mps2: vec![0.0; n + 1],
+        }
+    }
+}

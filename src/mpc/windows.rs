@@ -13,7 +13,7 @@
 //! candidates are their consistent combinations (crossings in route order)
 //! that survive a kinematic screen.
 
-use crate::scenario::{Scenario, SignalState};
+use crate::scenario::{Road, SignalState};
 
 /// Distance the planned stopping point keeps behind a stop line, m. The
 /// planned front never rides the line itself, so that round-off in the
@@ -63,15 +63,15 @@ pub struct Candidate {
 
 impl Candidate {
     /// A short label, e.g. `S3@42.0s|S4:later`.
-    pub fn label(&self, sc: &Scenario) -> String {
+    pub fn label(&self, road: &Road) -> String {
         if self.choices.is_empty() {
             return "no signal".into();
         }
         self.choices
             .iter()
             .map(|(i, _, c)| match c {
-                Choice::Cross(w) => format!("{}@{:.0}s", sc.signals[*i].id, w.start_s),
-                Choice::Later => format!("{}:later", sc.signals[*i].id),
+                Choice::Cross(w) => format!("{}@{:.0}s", road.signals[*i].id, w.start_s),
+                Choice::Later => format!("{}:later", road.signals[*i].id),
             })
             .collect::<Vec<_>>()
             .join("|")
@@ -79,14 +79,14 @@ impl Candidate {
 }
 
 /// Passable windows of signal `i` overlapping `[t0, t1]`.
-pub fn windows(sc: &Scenario, i: usize, t0: f64, t1: f64, yellow_is_red: bool) -> Vec<Window> {
+pub fn windows(road: &Road, i: usize, t0: f64, t1: f64, yellow_is_red: bool) -> Vec<Window> {
     let passable = |s: SignalState| match s {
         SignalState::Green => true,
         SignalState::Yellow => !yellow_is_red,
         _ => false,
     };
     let mut out: Vec<Window> = Vec::new();
-    let ivs = &sc.signals[i].intervals;
+    let ivs = &road.signals[i].intervals;
     for (j, iv) in ivs.iter().enumerate() {
         if !passable(iv.state) {
             continue;
@@ -150,7 +150,7 @@ impl Kinematics {
 /// the hard minimum gap, used to screen out crossings the lead blocks.
 #[allow(clippy::too_many_arguments)]
 pub fn candidates(
-    sc: &Scenario,
+    road: &Road,
     t0_s: f64,
     n: usize,
     dt_s: f64,
@@ -163,7 +163,7 @@ pub fn candidates(
     let t_end = t0_s + horizon;
     let reach = kin.d_far(horizon);
     // Intersections ahead within reach, in route order.
-    let mut relevant: Vec<(usize, f64)> = sc
+    let mut relevant: Vec<(usize, f64)> = road
         .signals
         .iter()
         .enumerate()
@@ -175,7 +175,7 @@ pub fn candidates(
     let per: Vec<Vec<Choice>> = relevant
         .iter()
         .map(|&(i, _)| {
-            let mut c: Vec<Choice> = windows(sc, i, t0_s, t_end, yellow_is_red)
+            let mut c: Vec<Choice> = windows(road, i, t0_s, t_end, yellow_is_red)
                 .into_iter()
                 .map(Choice::Cross)
                 .collect();

@@ -1008,8 +1008,8 @@ impl OcpInstance {
 #[derive(Debug, Error)]
 pub enum OcpReadError {
     /// Not valid JSON or wrong field types.
-    #[error("instance JSON: {0}")]
-    Json(serde_json::Error),
+    #[error("instance JSON")]
+    Json(#[source] serde_json::Error),
     /// Parsed but invalid.
     #[error("invalid instance: {0}")]
     Invalid(InstanceError),

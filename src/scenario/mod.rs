@@ -46,6 +46,7 @@ pub mod audit;
 mod builtin;
 pub mod format;
 pub mod plot;
+mod road;
 pub mod sumo;
 pub mod validate;
 
@@ -54,6 +55,7 @@ use std::path::Path;
 
 pub use audit::{audit, AuditLimits, AuditReport};
 pub use builtin::{builtin, builtin_names, cycle_names};
+pub use road::Road;
 
 /// The reference-analog set: (reference vehicle id, built-in scenario name,
 /// reference trip duration in s) for the four vehicles of docs/SPEC.md §10.

@@ -26,15 +26,14 @@
 //! `g_hard`; the MPC is reset meanwhile and re-plans at the release.
 //! Every intervention is counted.
 
+mod closed_loop;
 pub mod metrics;
 
-use crate::config::VehicleConfig;
-use crate::models::drivetrain::Surrogates;
-use crate::models::{Plant, PlantInput, PlantState};
-use crate::mpc::build::Measured;
-use crate::mpc::fallback::car_following_input;
-use crate::mpc::prediction::{lead_state, Prediction};
-use crate::mpc::{Mpc, MpcOptions, PlanSource, UpdateRecord};
+pub use closed_loop::ClosedLoop;
+
+use crate::car::Car;
+use crate::mpc::prediction::Prediction;
+use crate::mpc::{Fault, MpcOptions, PlanSource, UpdateRecord};
 use crate::scenario::{Scenario, SignalState};
 use serde::Serialize;
 
@@ -76,6 +75,11 @@ pub struct SimOptions {
     /// too (their plans are never applied; by default they are skipped,
     /// which gives the same run — this switch exists to check that).
     pub solve_during_safety: bool,
+    /// Fault injection for robustness studies: (update index, fault). The
+    /// update of that index (counted on the schedule, skipped updates
+    /// included) gets the fault; the run goes on through the fallback
+    /// chain, and every fallback is counted.
+    pub faults: Vec<(usize, Fault)>,
 }
 
 impl Default for SimOptions {
@@ -89,6 +93,7 @@ impl Default for SimOptions {
             predictor: None,
             export_updates: Vec::new(),
             solve_during_safety: false,
+            faults: Vec::new(),
         }
     }
 }
@@ -180,265 +185,9 @@ pub struct SimResult {
     pub extrapolated_signals: Vec<(String, f64, f64)>,
 }
 
-fn cruise_input(plant: &Plant, v: f64, grade: f64) -> PlantInput {
-    let f = plant.vehicle.required_force_n(v, 0.0, grade);
-    let s = plant.drivetrain.rule_split(v, f);
-    PlantInput {
-        t_front_nm: s.t_front_nm,
-        t_rear_nm: s.t_rear_nm,
-        brake_n: s.brake_n,
-    }
-}
-
-/// Run the closed loop on `sc`.
-pub fn run(
-    cfg: &VehicleConfig,
-    plant: &Plant,
-    sur: &Surrogates,
-    sc: &Scenario,
-    opts: &SimOptions,
-) -> SimResult {
-    let c = &cfg.controller;
-    let dt = c.dt_s;
-    let n = cfg.horizon_steps();
-    let update_every = ((c.update_interval_s / dt).round() as usize).max(1);
-    let trip = sc.duration_s();
-    // The recorded signal timelines cover the lead's trip plus a margin; the
-    // ego may need longer (it can miss a green the lead made) and looks a
-    // horizon ahead. Beyond the record each signal repeats its last cycle
-    // (holding the last state would leave a red forever).
-    let look_ahead_end = trip + opts.max_extension_s + n as f64 * dt + c.update_interval_s;
-    let mut extended = sc.clone();
-    let mut recorded_end = Vec::new();
-    for sig in extended.signals.iter_mut() {
-        let end = sig.intervals.last().map_or(0.0, |iv| iv.end_s);
-        if let Some(p) = sig.extend_periodically(look_ahead_end) {
-            recorded_end.push((sig.id.clone(), end, p));
-        }
-    }
-    let sc = &extended;
-    let lead0 = lead_state(sc, 0.0);
-    let lead_end = lead_state(sc, trip).d;
-    let mut x = PlantState {
-        t_s: 0.0,
-        d_m: lead0.d - sc.lead_length_m - cfg.simulation.initial_gap_m,
-        v_mps: lead0.v,
-        soc: cfg.simulation.soc0,
-    };
-    let mut mpc = Mpc::new(cfg, plant, sur, opts.mpc.clone());
-    let init = cruise_input(plant, x.v_mps, sc.grade_at(x.d_m));
-    let (mut tf_fb, mut tr_fb) = (init.t_front_nm, init.t_rear_nm);
-    let mut plan = None;
-    let mut force_update = true;
-    let (mut steps, mut updates, mut crossings) = (Vec::new(), Vec::new(), Vec::new());
-    let (mut safety_steps, mut safety_events, mut clamped_steps) = (0, 0, 0);
-    let mut in_safety = false;
-    let (mut update_index, mut skipped_safety) = (0usize, 0usize);
-    let mut last_skipped: Option<(f64, Measured, usize)> = None;
-    let predict = |sc: &Scenario, t: f64, index: usize| match &opts.predictor {
-        Some(p) => p(sc, t, index),
-        None => Prediction::ideal(sc, t, n, dt),
-    };
-    let mut exported = Vec::new();
-    let mut k = 0usize;
-    let t_limit = trip + opts.max_extension_s;
-    loop {
-        let t = k as f64 * dt;
-        if t > trip + 1e-9 && (x.d_m >= lead_end || t >= t_limit) {
-            break;
-        }
-        // Safety layer, decided from the measured state before the update
-        // (it does not depend on the plan). An episode that has begun holds
-        // the brake until the gap is back at `g_hard` (hysteresis):
-        // otherwise an ego stopped just inside the floor behind a queued
-        // lead would be released, re-planned towards the lead and caught
-        // again at every step.
-        let lead = lead_state(sc, t);
-        let lead_rear = lead.d - sc.lead_length_m;
-        let gap = lead_rear - x.d_m;
-        let triggered = opts.safety
-            && safety_triggered(
-                gap,
-                x.v_mps,
-                lead.v,
-                lead.a,
-                -c.a_min_mps2,
-                c.gap_hard_min_m,
-            );
-        let hold = opts.safety && in_safety && gap < c.gap_hard_min_m;
-        let safety = triggered || hold;
-        let meas = Measured {
-            d_m: x.d_m,
-            v_mps: x.v_mps,
-            soc: x.soc,
-            t_front_nm: tf_fb,
-            t_rear_nm: tr_fb,
-        };
-        let due = force_update || k % update_every == 0;
-        if due && safety && in_safety && !opts.solve_during_safety {
-            // An episode under way: the MPC was reset at the previous step,
-            // and a plan made now would not be applied and be forgotten at
-            // the next step. The update is skipped (counted; it keeps its
-            // index, so the later noise draws do not move) and remembered:
-            // if the brake releases before the next update, the plan this
-            // update would have made drives the release step, exactly as
-            // if it had been solved now (see below).
-            if opts.export_updates.contains(&update_index) {
-                let pred = predict(sc, t, update_index);
-                for (label, inst) in mpc.instances(sc, t, &meas, &pred) {
-                    exported.push((update_index, label, inst));
-                }
-            }
-            skipped_safety += 1;
-            last_skipped = Some((t, meas, update_index));
-            update_index += 1;
-            mpc.skip_update();
-            force_update = false;
-        } else if !due && in_safety && !safety {
-            if let Some((tu, meas_u, index)) = last_skipped.take() {
-                let pred = predict(sc, tu, index);
-                let (p, rec) = mpc.replay_update(index, sc, tu, &meas_u, &pred);
-                plan = Some(p);
-                updates.push(rec);
-                skipped_safety -= 1;
-                // as after that update: the safety layer reset the MPC
-                mpc.reset();
-            }
-        } else if due {
-            last_skipped = None;
-            let pred = predict(sc, t, update_index);
-            if opts.export_updates.contains(&update_index) {
-                for (label, inst) in mpc.instances(sc, t, &meas, &pred) {
-                    exported.push((update_index, label, inst));
-                }
-            }
-            let (p, rec) = mpc.update(sc, t, &meas, &pred);
-            plan = Some(p);
-            updates.push(rec);
-            update_index += 1;
-            force_update = false;
-        }
-        let planned = plan.as_ref().and_then(|p| {
-            (p.source != PlanSource::CarFollowing)
-                .then(|| p.input_at(t, dt))
-                .flatten()
-        });
-        let (source, u_plan) = match planned {
-            Some(u) => (plan.as_ref().map_or(PlanSource::Mpc, |p| p.source), u),
-            None => (
-                PlanSource::CarFollowing,
-                car_following_input(cfg, plant, sc, t, x.d_m, x.v_mps, lead_rear, lead.v),
-            ),
-        };
-        let mut u = u_plan;
-        if opts.split == SplitMode::Resplit && source != PlanSource::CarFollowing {
-            let w = plant.drivetrain.omega(x.v_mps);
-            let total = u.t_front_nm + u.t_rear_nm;
-            let maps = |front: bool, w: f64, t: f64| {
-                if front {
-                    plant.drivetrain.front.power_w(w, t)
-                } else {
-                    plant.drivetrain.rear.power_w(w, t)
-                }
-            };
-            if let Some((tf, tr, p)) = plant.drivetrain.best_split_for_total(w, total, &maps) {
-                if p <= plant
-                    .drivetrain
-                    .traction_power_w(w, u.t_front_nm, u.t_rear_nm)
-                {
-                    u.t_front_nm = tf;
-                    u.t_rear_nm = tr;
-                }
-            }
-        }
-        if safety {
-            let f = plant.vehicle.params.mass_kg * opts.emergency_decel_mps2
-                - plant.vehicle.road_load_n(x.v_mps, sc.grade_at(x.d_m));
-            u = PlantInput {
-                t_front_nm: 0.0,
-                t_rear_nm: 0.0,
-                brake_n: f.max(0.0),
-            };
-        }
-        if safety {
-            safety_steps += 1;
-            if !in_safety {
-                safety_events += 1;
-            }
-            mpc.reset();
-        }
-        if in_safety && !safety {
-            // re-plan from the released state at once (releasing with the
-            // motors at zero torque for a step instead was tried: under an
-            // optimistic biased prediction it re-approached the lead sooner,
-            // 246 instead of 205 interventions over 20 runs)
-            force_update = true;
-        }
-        in_safety = safety;
-        let r = plant.step(&x, &u, sc.grade_at(x.d_m), dt);
-        if r.clamped {
-            clamped_steps += 1;
-        }
-        // Stop-line crossings.
-        for s in &sc.signals {
-            let sl = s.stop_line_m;
-            if x.d_m <= sl && r.next.d_m > sl {
-                let tc = t + dt * (sl - x.d_m) / (r.next.d_m - x.d_m);
-                crossings.push(Crossing {
-                    signal: s.id.clone(),
-                    t_s: tc,
-                    state: s.state_at(tc).as_str().to_string(),
-                });
-            }
-        }
-        steps.push(StepRecord {
-            t_s: t,
-            ego_d_m: x.d_m,
-            ego_v_mps: x.v_mps,
-            ego_a_mps2: (r.next.v_mps - x.v_mps) / dt,
-            ego_soc: x.soc,
-            t_front_nm: r.applied.t_front_nm,
-            t_rear_nm: r.applied.t_rear_nm,
-            t_front_plan_nm: u_plan.t_front_nm,
-            t_rear_plan_nm: u_plan.t_rear_nm,
-            brake_n: r.applied.brake_n,
-            p_front_w: r.p_front_w,
-            p_rear_w: r.p_rear_w,
-            p_bat_w: r.p_bat_w,
-            lead_d_m: lead.d,
-            lead_rear_m: lead_rear,
-            lead_v_mps: lead.v,
-            lead_a_mps2: lead.a,
-            gap_m: gap,
-            safety,
-            source,
-        });
-        if safety {
-            (tf_fb, tr_fb) = (r.applied.t_front_nm, r.applied.t_rear_nm);
-        } else {
-            (tf_fb, tr_fb) = (u_plan.t_front_nm, u_plan.t_rear_nm);
-        }
-        x = r.next;
-        k += 1;
-    }
-    let t_last = steps.last().map_or(0.0, |st: &StepRecord| st.t_s) + n as f64 * dt;
-    let extrapolated_signals = recorded_end
-        .into_iter()
-        .filter(|(_, end, _)| *end < t_last)
-        .collect();
-    SimResult {
-        scenario: sc.name.clone(),
-        trip_s: trip,
-        extrapolated_signals,
-        steps,
-        updates,
-        crossings,
-        safety_steps,
-        safety_events,
-        updates_skipped_safety: skipped_safety,
-        clamped_steps,
-        exported,
-    }
+/// Run the closed loop of `car` on `sc` to its end ([`ClosedLoop::run`]).
+pub fn run(car: &Car, sc: &Scenario, opts: &SimOptions) -> SimResult {
+    ClosedLoop::new(car, sc, opts.clone()).run()
 }
 
 /// Tolerance of the safety layer below `g_hard`, m: what the plan's

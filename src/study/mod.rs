@@ -6,9 +6,7 @@
 //! result depends only on its scenario and configuration, and results are
 //! returned in input order, whatever the thread count.
 
-use crate::config::VehicleConfig;
-use crate::models::drivetrain::Surrogates;
-use crate::models::Plant;
+use crate::car::Car;
 use crate::scenario::Scenario;
 use crate::sim::metrics::{summarize, Summary};
 use crate::sim::{run, SimOptions, SimResult};
@@ -38,9 +36,7 @@ pub struct RunOutcome {
 /// Run every scenario in parallel; `progress` is called once per finished
 /// run (from worker threads).
 pub fn run_all(
-    cfg: &VehicleConfig,
-    plant: &Plant,
-    sur: &Surrogates,
+    car: &Car,
     scenarios: Vec<Scenario>,
     opts: &SimOptions,
     progress: &(dyn Fn(&Summary) + Sync),
@@ -48,8 +44,8 @@ pub fn run_all(
     scenarios
         .into_par_iter()
         .map(|sc| {
-            let result = run(cfg, plant, sur, &sc, opts);
-            let summary = summarize(cfg, plant, &sc, &result);
+            let result = run(car, &sc, opts);
+            let summary = summarize(car.config(), car.plant(), &sc, &result);
             progress(&summary);
             RunOutcome {
                 scenario: sc,

@@ -27,9 +27,8 @@
 //! clock measurements and differ between otherwise identical runs.
 
 use super::Stats;
+use crate::car::Car;
 use crate::config::VehicleConfig;
-use crate::models::drivetrain::Surrogates;
-use crate::models::Plant;
 use crate::mpc::noise::{predictor, run_seed, NoiseConfig, NoiseError};
 use crate::scenario::Scenario;
 use crate::sim::metrics::{summarize, Summary};
@@ -335,9 +334,7 @@ pub struct SweepRun {
 /// `progress` is called once per finished run (from worker threads).
 /// Specs whose scenario is missing from `scenarios` are skipped.
 pub fn run_specs(
-    cfg: &VehicleConfig,
-    plant: &Plant,
-    sur: &Surrogates,
+    car: &Car,
     scenarios: &BTreeMap<String, Arc<Scenario>>,
     specs: &[RunSpec],
     opts: &SweepOptions,
@@ -348,9 +345,9 @@ pub fn run_specs(
         .filter_map(|spec| {
             let sc = scenarios.get(&spec.scenario)?;
             let t0 = Instant::now();
-            let o = opts.run_options(cfg, spec);
-            let result = run(cfg, plant, sur, sc, &o);
-            let summary = summarize(cfg, plant, sc, &result);
+            let o = opts.run_options(car.config(), spec);
+            let result = run(car, sc, &o);
+            let summary = summarize(car.config(), car.plant(), sc, &result);
             let r = SweepRun {
                 spec: spec.clone(),
                 hard_gap_infeasible_updates: result
