@@ -1,4 +1,4 @@
-//! Issue #5: the closed-loop MPC on hand-made and shipped scenarios.
+//! The closed-loop MPC on hand-made and shipped scenarios.
 
 use ecodrive::config::VehicleConfig;
 use ecodrive::mpc::build::Measured;
@@ -429,13 +429,10 @@ fn crossing_after_wait(sc: &Scenario, id: &str) -> (f64, f64) {
 #[test]
 fn a_car_held_at_a_red_line_far_behind_its_lead_leaves_on_green() {
     // corridor-lead24: the ego waits at J8:11 while its lead gets 0.7 km
-    // ahead (a far-band objective of ~1e8). On `8e83dd2` the crossing
-    // candidate, warm-started from the wait it contradicts, failed for its
-    // whole budget at every update of the 70 s green, and the car left
-    // only at the end of it (t = 402 s). The warm-start rule for such
-    // candidates fixed it first; since the objective scaling of the OCP
-    // (`OCP_MAX_SCALED_GRADIENT`) the crossing solves converge from either
-    // start, and this test guards the behaviour, not one mechanism.
+    // ahead (a far-band objective of ~1e8). The crossing candidate,
+    // warm-started from the wait it contradicts, must still converge when
+    // the green opens: the car leaves on the green, not at its end. The
+    // test guards the behaviour, not one mechanism (docs/CONTROLLER.md).
     let sc = ecodrive::scenario::load("corridor-lead24").unwrap();
     let (crossed, green) = crossing_after_wait(&sc, "J8:11");
     assert!(
@@ -447,13 +444,10 @@ fn a_car_held_at_a_red_line_far_behind_its_lead_leaves_on_green() {
 #[test]
 fn a_car_held_at_a_red_line_a_kilometre_behind_its_lead_leaves_on_green() {
     // The lead cruises through; the ego stops at a line that is red for a
-    // minute while the lead gets a kilometre ahead. On `8e83dd2` both the
-    // warm and the cold crossing solve ended infeasible on their budget at
-    // every update from t = 68 s on, and the car sat through the green.
-    // It leaves on the green since three solver changes (the OCP's
-    // objective scaling `OCP_MAX_SCALED_GRADIENT`, the hold row's
-    // `HOLD_ROOM_M`, the MPC's `phase_push_to_centre`); with all three
-    // reverted it never crosses.
+    // minute while the lead gets a kilometre ahead. The crossing solves
+    // must converge from a standstill at the hold line with a far-band
+    // objective of ~1e8 (the OCP's objective scaling, the hold row's room
+    // and the phase push to the barrier centre make them; docs/SOLVER.md).
     let mut sc = Scenario::from_speed_trace("far", &[0.0, 150.0], &[15.0, 15.0]).unwrap();
     sc.signals = vec![signal(
         "S1",

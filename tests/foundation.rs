@@ -1,4 +1,4 @@
-//! Issue #2: the powertrain foundation, end to end (library and CLI).
+//! The powertrain foundation, end to end (library and CLI).
 
 use ecodrive::baseline::{baseline_report, evaluate_trace, SplitRule};
 use ecodrive::config::VehicleConfig;

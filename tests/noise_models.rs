@@ -1,4 +1,4 @@
-//! Issue #6: the prediction-noise models (SPEC §8) and their seeding.
+//! The prediction-noise models (SPEC §8) and their seeding.
 
 use ecodrive::config::VehicleConfig;
 use ecodrive::mpc::noise::{

@@ -1,4 +1,4 @@
-//! Issue #5 acceptance on the four reference-analog vehicles (the whole
+//! Acceptance of the closed loop on the four reference-analog vehicles (the whole
 //! shipped set is run by `ecodrive reproduce`; its numbers are in
 //! docs/BENCHMARKS.md).
 

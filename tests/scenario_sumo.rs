@@ -479,9 +479,8 @@ fn network_without_internal_lanes_and_skipped_lane() {
 /// Streaming benchmark: the fixture's FCD padded with 880 background
 /// vehicles per step to ≈ 600 MB; the import must stay fast and not load
 /// the file. Ignored by default (writes 600 MB to a temp dir); run with
-/// `cargo test --release --test scenario_sumo -- --ignored --nocapture`.
-/// Measured on the 2-core dev box: 2.6–3.6 s for 598 MB plain (2.9 s
-/// gzip'd via the CLI), < 5 MB resident memory.
+/// `cargo test --release --test scenario_sumo -- --ignored --nocapture`
+/// (figures in docs/BENCHMARKS.md).
 #[test]
 #[ignore]
 fn large_fcd_streams_in_seconds() {

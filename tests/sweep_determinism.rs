@@ -1,4 +1,4 @@
-//! Issue #6: sweeps are deterministic — independent of the thread count,
+//! Sweeps are deterministic — independent of the thread count,
 //! and shards merge into exactly the unsharded table.
 
 use ecodrive::config::VehicleConfig;

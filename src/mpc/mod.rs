@@ -235,9 +235,8 @@ impl Default for MpcOptions {
                 },
                 relaxed_tol: Some(1e-2),
                 phase_push_to_centre: true,
-                // Measured on analog-11084: 18 of 158 warm refinement trials
-                // improved J, by at most 4.4e-7·|J|, and R_SOC did not move
-                // in the fourth decimal without them (docs/CONTROLLER.md).
+                // Refinement rounds after a warm solve buy nothing a
+                // 1 s re-plan would keep (docs/CONTROLLER.md, tuning log).
                 warm_refine_rounds: 0,
                 ..SolveOptions::default()
             },

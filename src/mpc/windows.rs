@@ -24,10 +24,8 @@ pub const STOP_MARGIN_M: f64 = 0.2;
 /// `d_1 = d_0 + dt·v_0`, which the initial state fixes. With the bound at
 /// the car's position (a car standing at its hold line) the row on `d_1`
 /// has no interior, or is violated by the round-off of `dt·v_0` (1e-12 m),
-/// whatever the plan: the interior-point multipliers then diverge.
-/// Measured on analog-10196 at t = 450 s: the wait failed numerically with
-/// the bound at `d_0` and solves cold in 50 iterations with this room. The
-/// row lets the car 1 µm beyond where its current speed takes it in one
+/// whatever the plan: the interior-point multipliers then diverge
+/// (docs/CONTROLLER.md, tuning log). The row lets the car 1 µm beyond where its current speed takes it in one
 /// step (a standing car creeps at most a micrometre per update), and the
 /// hold never passes the stop line itself.
 pub const HOLD_ROOM_M: f64 = 1e-6;

@@ -618,72 +618,93 @@ impl Table {
         Ok(t)
     }
 
-    /// Write as Parquet (one row group, uncompressed).
+    /// Write as Parquet (one row group, uncompressed, every column
+    /// required): u64 columns as INT64 with the unsigned 64-bit logical
+    /// type, i64 as INT64, f64 as DOUBLE, bool as BOOLEAN, text as UTF-8
+    /// BYTE_ARRAY. Arrow, pandas and polars read it with these types.
     pub fn write_parquet(&self, path: &Path) -> Result<(), SweepError> {
-        use arrow_array::{ArrayRef, BooleanArray, Float64Array, Int64Array, RecordBatch};
-        use arrow_array::{StringArray, UInt64Array};
-        use arrow_schema::{DataType, Field, Schema};
-        let perr = |e: &dyn std::fmt::Display| SweepError::Parquet {
+        use parquet::basic::{IntType, LogicalType, Repetition, Type as Physical};
+        use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Type};
+        use parquet::file::properties::WriterProperties;
+        use parquet::file::writer::SerializedFileWriter;
+        use parquet::schema::types::Type;
+        let perr = |e: parquet::errors::ParquetError| SweepError::Parquet {
             path: path.to_path_buf(),
             message: e.to_string(),
         };
-        let fields: Vec<Field> = self
+        let fields = self
             .columns
             .iter()
             .zip(&self.types)
             .map(|(c, t)| {
-                let dt = match t {
-                    ColumnType::U64 => DataType::UInt64,
-                    ColumnType::I64 => DataType::Int64,
-                    ColumnType::F64 => DataType::Float64,
-                    ColumnType::Bool => DataType::Boolean,
-                    ColumnType::Str => DataType::Utf8,
+                let (physical, logical) = match t {
+                    ColumnType::U64 => (
+                        Physical::INT64,
+                        Some(LogicalType::Integer(IntType {
+                            bit_width: 64,
+                            is_signed: false,
+                        })),
+                    ),
+                    ColumnType::I64 => (Physical::INT64, None),
+                    ColumnType::F64 => (Physical::DOUBLE, None),
+                    ColumnType::Bool => (Physical::BOOLEAN, None),
+                    ColumnType::Str => (Physical::BYTE_ARRAY, Some(LogicalType::String)),
                 };
-                Field::new(c, dt, false)
+                Type::primitive_type_builder(c, physical)
+                    .with_repetition(Repetition::REQUIRED)
+                    .with_logical_type(logical)
+                    .build()
+                    .map(Arc::new)
             })
-            .collect();
-        let schema = Arc::new(Schema::new(fields));
-        let arrays: Vec<ArrayRef> = (0..self.columns.len())
-            .map(|j| {
-                let col = self.rows.iter().map(move |r| &r[j]);
-                let a: ArrayRef = match self.types[j] {
-                    ColumnType::U64 => Arc::new(UInt64Array::from_iter_values(col.map(|c| {
-                        if let Cell::U(v) = c {
-                            *v
-                        } else {
-                            0
-                        }
-                    }))),
-                    ColumnType::I64 => Arc::new(Int64Array::from_iter_values(col.map(|c| {
-                        if let Cell::I(v) = c {
-                            *v
-                        } else {
-                            0
-                        }
-                    }))),
-                    ColumnType::F64 => {
-                        Arc::new(Float64Array::from_iter_values(col.map(Cell::as_f64)))
-                    }
-                    ColumnType::Bool => Arc::new(BooleanArray::from(
-                        col.map(|c| matches!(c, Cell::B(true))).collect::<Vec<_>>(),
-                    )),
-                    ColumnType::Str => Arc::new(StringArray::from_iter_values(col.map(|c| {
-                        if let Cell::S(s) = c {
-                            s.as_str()
-                        } else {
-                            ""
-                        }
-                    }))),
-                };
-                a
-            })
-            .collect();
-        let batch = RecordBatch::try_new(schema.clone(), arrays).map_err(|e| perr(&e))?;
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(perr)?;
+        let schema = Type::group_type_builder("sweep")
+            .with_fields(fields)
+            .build()
+            .map_err(perr)?;
         let file = std::fs::File::create(path).map_err(io_err(path))?;
-        let mut w =
-            parquet::arrow::ArrowWriter::try_new(file, schema, None).map_err(|e| perr(&e))?;
-        w.write(&batch).map_err(|e| perr(&e))?;
-        w.close().map_err(|e| perr(&e))?;
+        let props = Arc::new(WriterProperties::builder().build());
+        let mut writer = SerializedFileWriter::new(file, Arc::new(schema), props).map_err(perr)?;
+        let mut group = writer.next_row_group().map_err(perr)?;
+        let mut j = 0;
+        while let Some(mut col) = group.next_column().map_err(perr)? {
+            let cells = self.rows.iter().map(|r| &r[j]);
+            match self.types[j] {
+                ColumnType::U64 | ColumnType::I64 => {
+                    let v: Vec<i64> = cells
+                        .map(|c| match c {
+                            // the unsigned logical type reads the bits back as u64
+                            Cell::U(v) => *v as i64,
+                            Cell::I(v) => *v,
+                            _ => 0,
+                        })
+                        .collect();
+                    col.typed::<Int64Type>().write_batch(&v, None, None)
+                }
+                ColumnType::F64 => {
+                    let v: Vec<f64> = cells.map(Cell::as_f64).collect();
+                    col.typed::<DoubleType>().write_batch(&v, None, None)
+                }
+                ColumnType::Bool => {
+                    let v: Vec<bool> = cells.map(|c| matches!(c, Cell::B(true))).collect();
+                    col.typed::<BoolType>().write_batch(&v, None, None)
+                }
+                ColumnType::Str => {
+                    let v: Vec<ByteArray> = cells
+                        .map(|c| match c {
+                            Cell::S(s) => ByteArray::from(s.as_str()),
+                            _ => ByteArray::from(""),
+                        })
+                        .collect();
+                    col.typed::<ByteArrayType>().write_batch(&v, None, None)
+                }
+            }
+            .map_err(perr)?;
+            col.close().map_err(perr)?;
+            j += 1;
+        }
+        group.close().map_err(perr)?;
+        writer.close().map_err(perr)?;
         Ok(())
     }
 }
