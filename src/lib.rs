@@ -24,7 +24,8 @@
 //!   instantaneous optimal split.
 //! - [`scenario`] — traffic scenarios (lead trajectory + signals), the SUMO
 //!   importer.
-//! - [`solver`] — the structure-exploiting interior-point OCP solver.
+//! - [`solver`] — the structure-exploiting interior-point OCP solver (the
+//!   `ecodrive-solver` crate, re-exported).
 //! - [`ocp`] — the eco-driving optimal control problem and its interchange
 //!   format.
 //! - [`mpc`] — the model predictive controller: prediction, signal
@@ -46,7 +47,7 @@ pub mod ocp;
 pub mod report;
 pub mod scenario;
 pub mod sim;
-pub mod solver;
 pub mod study;
 
+pub use ecodrive_solver as solver;
 pub use error::Error;

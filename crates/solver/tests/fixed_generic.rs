@@ -6,8 +6,8 @@
 //! point.
 #![allow(clippy::needless_range_loop)]
 
-use ecodrive::solver::{
-    self, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, WarmStart,
+use ecodrive_solver::{
+    self as solver, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, WarmStart,
 };
 
 /// Double integrator `p' = p + h v`, `v' = v + h a` with `pad` inert states

@@ -1,6 +1,6 @@
 //! Fixed-size stage kernels of the Riccati recursion.
 //!
-//! The generic kernels in `ipm.rs` work on runtime sizes. When a stage has
+//! The generic kernels in `kkt.rs` work on runtime sizes. When a stage has
 //! one of the common shapes listed in [`with_fixed`] (and `nx_{k+1} = nx_k`
 //! or it is the last stage), the same arithmetic runs on compile-time
 //! sizes: the loops unroll, bounds checks vanish and the `n × n` work

@@ -3,8 +3,8 @@
 //! primal–dual point.
 #![allow(clippy::needless_range_loop)]
 
-use ecodrive::solver::{
-    self, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, Status, WarmStart,
+use ecodrive_solver::{
+    self as solver, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, Status, WarmStart,
 };
 
 /// Double integrator `p' = p + h·v, v' = v + h·a`, cost
