@@ -4,7 +4,9 @@
 use anyhow::Context;
 use clap::{Args, Subcommand};
 use ecodrive::ocp::sequence::{run_sequence, summary};
-use ecodrive::ocp::{solve_instance, OcpInstance, SolveOptions};
+use ecodrive::ocp::observer::OcpRecorder;
+use ecodrive::ocp::{solve_instance_observed, OcpInstance, OcpWorkspace, SolveOptions};
+use ecodrive::solver::IterationRecord;
 use std::path::PathBuf;
 
 /// Arguments of `ecodrive ocp`.
@@ -32,6 +34,10 @@ pub enum OcpCommand {
         /// relaxed plan violates it.
         #[arg(long)]
         relaxed: bool,
+        /// Print every interior-point iteration of every phase to stderr
+        /// (a table like IPOPT's).
+        #[arg(long)]
+        trace: bool,
     },
     /// Benchmark: an MPC sequence of updates on a shifting stop-and-go lead
     /// prediction (warm-started from the shifted previous solution), plus
@@ -68,6 +74,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
             out,
             max_time,
             relaxed,
+            trace,
         } => {
             let text = std::fs::read_to_string(&instance)
                 .with_context(|| format!("reading {}", instance.display()))?;
@@ -80,7 +87,12 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                 max_time_s: max_time,
                 ..Default::default()
             };
-            let res = solve_instance(&inst, &opts, None);
+            let mut rec = OcpRecorder::default();
+            let res =
+                solve_instance_observed(&mut OcpWorkspace::default(), &inst, &opts, None, &mut rec);
+            if trace {
+                eprint!("{}", trace_table(&rec));
+            }
             let doc = serde_json::to_string(&res.to_solution())?;
             match out {
                 Some(p) => {
@@ -153,5 +165,74 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
             }
             Ok(())
         }
+    }
+}
+
+/// The per-iteration table of `ocp solve --trace`: one block per phase,
+/// columns as IPOPT's (`lg(mu)`, `lg(rg)` as log10; `-` for no
+/// regularization; `ls` the line-search trials of the step to the row's
+/// iterate, `*` if that line search failed).
+fn trace_table(rec: &OcpRecorder) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    for p in &rec.phases {
+        let _ = writeln!(
+            out,
+            "phase {} ({})\n{}",
+            p.phase.index + 1,
+            p.phase.kind.as_str(),
+            "iter        objective    inf_pr   inf_du    compl   lg(mu)  lg(rg)  alpha_du alpha_pr ls"
+        );
+        for (_, r) in rec.iterations.iter().filter(|(ph, _)| *ph == p.phase) {
+            let _ = writeln!(out, "{}", trace_row(r));
+        }
+        let _ = writeln!(
+            out,
+            "phase {} ({}): {} after {} iterations, objective {:.9e}, primal residual {:.2e}",
+            p.phase.index + 1,
+            p.phase.kind.as_str(),
+            p.status.as_str(),
+            p.iterations,
+            p.objective,
+            p.primal_inf
+        );
+    }
+    out
+}
+
+/// One row of [`trace_table`].
+fn trace_row(r: &IterationRecord) -> String {
+    let rg = if r.regularization > 0.0 {
+        format!("{:6.1}", r.regularization.log10())
+    } else {
+        format!("{:>6}", "-")
+    };
+    format!(
+        "{:4}  {:>15}  {} {} {} {:6.1}  {rg}  {} {} {:2}{}",
+        r.iter,
+        sci(r.objective, 8),
+        sci(r.inf_pr, 2),
+        sci(r.inf_du, 2),
+        sci(r.compl, 2),
+        r.mu.log10(),
+        sci(r.alpha_du, 2),
+        sci(r.alpha_pr, 2),
+        r.ls_trials,
+        if r.ls_failed { "*" } else { "" }
+    )
+}
+
+/// `x` in C's `%.{prec}e` form (`1.00e-03`), as IPOPT prints.
+fn sci(x: f64, prec: usize) -> String {
+    let s = format!("{x:.prec$e}");
+    match s.split_once('e') {
+        Some((m, e)) => {
+            let (sign, digits) = match e.strip_prefix('-') {
+                Some(d) => ('-', d),
+                None => ('+', e),
+            };
+            format!("{m}e{sign}{digits:0>2}")
+        }
+        None => s,
     }
 }

@@ -5,12 +5,13 @@
 //! `docs/OCP_FORMAT.md`; the strategy is described in `docs/SOLVER.md`.
 
 pub mod instance;
+pub mod observer;
 pub mod problem;
 pub mod sequence;
 pub mod solve;
 
 pub use instance::{OcpInstance, Trajectory};
 pub use solve::{
-    shift, shift_for, solve_instance, solve_instance_with, OcpResult, OcpSolution, OcpWorkspace,
+    shift, shift_for, solve_instance, solve_instance_observed, solve_instance_with, OcpResult, OcpSolution, OcpWorkspace,
     PrimalDual, SolveOptions,
 };

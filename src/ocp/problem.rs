@@ -37,19 +37,97 @@ pub enum SignPattern {
     Negative,
 }
 
-const NX: usize = 5;
-/// Stage variables of a stage with inputs.
-const NW: usize = 8;
-const N_CTRL_ROWS: usize = 11;
-const N_STATE_ROWS: usize = 3;
-const D: usize = 0;
-const V: usize = 1;
-const SOC: usize = 2;
-const TFP: usize = 3;
-const TRP: usize = 4;
-const TF: usize = 5;
-const TR: usize = 6;
-const FB: usize = 7;
+/// The stage variables `w_k = (x_k, u_k)`: indices into `w_k` (internal
+/// units, see the module documentation). The state part is also the
+/// layout of the dynamics `f_k` and of the multipliers `λ_k`.
+pub mod var {
+    /// Position d, m.
+    pub const D: usize = 0;
+    /// Speed v, m/s.
+    pub const V: usize = 1;
+    /// State of charge.
+    pub const SOC: usize = 2;
+    /// Front torque of the previous stage, [`super::TORQUE_UNIT`].
+    pub const TF_PREV: usize = 3;
+    /// Rear torque of the previous stage, [`super::TORQUE_UNIT`].
+    pub const TR_PREV: usize = 4;
+    /// Front torque `T_f`, [`super::TORQUE_UNIT`].
+    pub const TF: usize = 5;
+    /// Rear torque `T_r`, [`super::TORQUE_UNIT`].
+    pub const TR: usize = 6;
+    /// Brake force `F_b`, [`super::BRAKE_UNIT`].
+    pub const FB: usize = 7;
+    /// State dimension (every stage).
+    pub const NX: usize = 5;
+    /// Input dimension (stages k < n; the last stage has none).
+    pub const NU: usize = 3;
+    /// Stage variables of a stage with inputs.
+    pub const NW: usize = NX + NU;
+    /// The state part of `w_k`.
+    pub const STATES: std::ops::Range<usize> = 0..NX;
+    /// The input part of `w_k`.
+    pub const INPUTS: std::ops::Range<usize> = NX..NW;
+}
+
+/// The rows `g_k` of a stage: the control rows (stages k < n) come first,
+/// then the state rows (stages k ≥ 1) at [`row::state_offset`].
+pub mod row {
+    /// Acceleration `a ∈ [a_min, a_max]`.
+    pub const ACCEL: usize = 0;
+    /// Brake force `F_b ∈ [0, F_max]`.
+    pub const BRAKE: usize = 1;
+    /// `T_f − t_max,f(ω) ≤ 0`.
+    pub const TF_MAX: usize = 2;
+    /// `T_f − t_min,f(ω) ≥ 0`.
+    pub const TF_MIN: usize = 3;
+    /// `T_r − t_max,r(ω) ≤ 0`.
+    pub const TR_MAX: usize = 4;
+    /// `T_r − t_min,r(ω) ≥ 0`.
+    pub const TR_MIN: usize = 5;
+    /// Front torque rate `|T_f − T_f,prev| ≤ rate·dt`.
+    pub const TF_RATE: usize = 6;
+    /// Rear torque rate `|T_r − T_r,prev| ≤ rate·dt`.
+    pub const TR_RATE: usize = 7;
+    /// Battery power `P ∈ [p_min, p_max]`, [`super::POWER_UNIT`].
+    pub const POWER: usize = 8;
+    /// Front sign row `T_f` (bounded by the stage's sign pattern).
+    pub const SIGN_F: usize = 9;
+    /// Rear sign row `T_r` (bounded by the stage's sign pattern).
+    pub const SIGN_R: usize = 10;
+    /// Number of control rows.
+    pub const N_CTRL: usize = 11;
+    /// The control rows of a stage k < n.
+    pub const CTRL: std::ops::Range<usize> = 0..N_CTRL;
+    /// State row: speed `v ∈ [0, min(v_max, ω_max/ratio)]` (offset from
+    /// [`state_offset`]).
+    pub const SPEED: usize = 0;
+    /// State row: `soc ∈ [0, 1]` (offset from [`state_offset`]).
+    pub const SOC: usize = 1;
+    /// State row: position `d` between the position bounds (offset from
+    /// [`state_offset`]).
+    pub const POSITION: usize = 2;
+    /// Number of state rows.
+    pub const N_STATE: usize = 3;
+
+    /// Index of the first state row of stage `k` (k ≥ 1) of a horizon of
+    /// `n` steps: after the control rows, or 0 at the last stage.
+    pub const fn state_offset(k: usize, n: usize) -> usize {
+        if k < n {
+            N_CTRL
+        } else {
+            0
+        }
+    }
+
+    /// The state rows of a stage with `ng` rows (k ≥ 1): always the last
+    /// [`N_STATE`] rows.
+    pub const fn state_rows(ng: usize) -> std::ops::Range<usize> {
+        ng - N_STATE..ng
+    }
+}
+
+use row::{N_CTRL as N_CTRL_ROWS, N_STATE as N_STATE_ROWS};
+use var::{D, FB, NW, NX, SOC, TF, TF_PREV as TFP, TR, TR_PREV as TRP, V};
 
 /// A motor polynomial prepared for fast evaluation: the coefficients as a
 /// dense table `c[a][b]` (row a trimmed to its highest listed power of z),
@@ -363,27 +441,27 @@ impl<'a> EcoOcp<'a> {
                 inst.motors.rear.envelope.both_at(om),
             ];
             let g = &mut out.g;
-            g[0] = kn.a;
-            g[1] = w[FB];
-            g[2] = w[TF] - env[0].0 .0 / TORQUE_UNIT;
-            g[3] = w[TF] - env[0].1 .0 / TORQUE_UNIT;
-            g[4] = w[TR] - env[1].0 .0 / TORQUE_UNIT;
-            g[5] = w[TR] - env[1].1 .0 / TORQUE_UNIT;
-            g[6] = w[TF] - w[TFP];
-            g[7] = w[TR] - w[TRP];
-            g[8] = kn.p / POWER_UNIT;
-            g[9] = w[TF];
-            g[10] = w[TR];
+            g[row::ACCEL] = kn.a;
+            g[row::BRAKE] = w[FB];
+            g[row::TF_MAX] = w[TF] - env[0].0 .0 / TORQUE_UNIT;
+            g[row::TF_MIN] = w[TF] - env[0].1 .0 / TORQUE_UNIT;
+            g[row::TR_MAX] = w[TR] - env[1].0 .0 / TORQUE_UNIT;
+            g[row::TR_MIN] = w[TR] - env[1].1 .0 / TORQUE_UNIT;
+            g[row::TF_RATE] = w[TF] - w[TFP];
+            g[row::TR_RATE] = w[TR] - w[TRP];
+            g[row::POWER] = kn.p / POWER_UNIT;
+            g[row::SIGN_F] = w[TF];
+            g[row::SIGN_R] = w[TR];
             aux = Some(ValAux { env, i1, i2 });
         }
         if k >= 1 {
-            let o = if k < n { N_CTRL_ROWS } else { 0 };
+            let o = row::state_offset(k, n);
             let (r1, r2) = self.soft_residuals(k, w[D], w[V]);
             let (s1, s2) = (r1.max(0.0), r2.max(0.0));
             let g = &mut out.g;
-            g[o] = w[V];
-            g[o + 1] = w[SOC];
-            g[o + 2] = w[D];
+            g[o + row::SPEED] = w[V];
+            g[o + row::SOC] = w[SOC];
+            g[o + row::POSITION] = w[D];
             cost += wt.w5 * s1 * s1 + wt.w6 * s2 * s2;
         }
         if k == n {
@@ -406,13 +484,13 @@ impl OcpProblem for EcoOcp<'_> {
         if k == 0 {
             StageDims {
                 nx: NX,
-                nu: 3,
+                nu: var::NU,
                 ng: N_CTRL_ROWS,
             }
         } else if k < n {
             StageDims {
                 nx: NX,
-                nu: 3,
+                nu: var::NU,
                 ng: N_CTRL_ROWS + N_STATE_ROWS,
             }
         } else {
@@ -467,13 +545,14 @@ impl OcpProblem for EcoOcp<'_> {
                 SignPattern::Positive => (0.0, inf),
                 SignPattern::Negative => (-inf, 0.0),
             };
-            lo[9] = a;
-            hi[9] = b;
-            lo[10] = a;
-            hi[10] = b;
+            lo[row::SIGN_F] = a;
+            hi[row::SIGN_F] = b;
+            lo[row::SIGN_R] = a;
+            hi[row::SIGN_R] = b;
         }
         if k >= 1 {
-            let o = if k < n { N_CTRL_ROWS } else { 0 };
+            let o = row::state_offset(k, n);
+            // speed, soc, position (row::SPEED, row::SOC, row::POSITION)
             let rows: [(f64, f64); N_STATE_ROWS] = [
                 (0.0, l.v_max[k].min(l.omega_max / inst.vehicle.ratio)),
                 (0.0, 1.0),
@@ -581,17 +660,17 @@ impl EcoOcp<'_> {
             };
             let veh = &inst.vehicle;
             // gradients of a and P over w (sparse)
-            let mut ga = [0.0; 8];
+            let mut ga = [0.0; NW];
             ga[V] = kn.a_v;
             ga[TF] = veh.ratio * TORQUE_UNIT / veh.mass;
             ga[TR] = ga[TF];
             ga[FB] = -BRAKE_UNIT / veh.mass;
-            let mut gp = [0.0; 8];
+            let mut gp = [0.0; NW];
             gp[V] = kn.pg[0];
             gp[TF] = kn.pg[1];
             gp[TR] = kn.pg[2];
             // cost gradient
-            for j in 0..8 {
+            for j in 0..NW {
                 out.grad[j] += 2.0 * wt.w1 * kn.a * ga[j] + wt.w2 * gp[j];
             }
             if full {
@@ -601,7 +680,7 @@ impl EcoOcp<'_> {
             self.values(k, w, &mut out.val, None)?;
         }
         if k >= 1 {
-            let o = if k < n { N_CTRL_ROWS } else { 0 };
+            let o = row::state_offset(k, n);
             // w5·max(0, r1)² + w6·max(0, r2)² (exact elimination of the
             // slacks: C¹, piecewise quadratic)
             let (r1, r2) = self.soft_residuals(k, w[D], w[V]);
@@ -624,9 +703,9 @@ impl EcoOcp<'_> {
             }
             if full {
                 let gj = &mut out.gjac;
-                gj[o * nw + V] = 1.0;
-                gj[(o + 1) * nw + SOC] = 1.0;
-                gj[(o + 2) * nw + D] = 1.0;
+                gj[(o + row::SPEED) * nw + V] = 1.0;
+                gj[(o + row::SOC) * nw + SOC] = 1.0;
+                gj[(o + row::POSITION) * nw + D] = 1.0;
             }
         }
         if k == n {
@@ -648,8 +727,8 @@ impl EcoOcp<'_> {
     fn jac_hess(
         &self,
         kn: &Kin,
-        ga: &[f64; 8],
-        gp: &[f64; 8],
+        ga: &[f64; NW],
+        gp: &[f64; NW],
         env: EnvAt,
         i1: f64,
         i2: f64,
@@ -668,7 +747,7 @@ impl EcoOcp<'_> {
             fj[D * NW + D] = 1.0;
             fj[D * NW + V] = dt;
             fj[V * NW + V] = 1.0;
-            for j in 0..8 {
+            for j in 0..NW {
                 fj[V * NW + j] += dt * ga[j];
                 fj[SOC * NW + j] = -dt * i1 * gp[j] / cap;
             }
@@ -677,35 +756,35 @@ impl EcoOcp<'_> {
             fj[TRP * NW + TR] = 1.0;
             // constraint Jacobian
             let gj = &mut out.gjac[..N_CTRL_ROWS * NW];
-            for j in 0..8 {
-                gj[j] = ga[j];
-                gj[8 * NW + j] = gp[j] / POWER_UNIT;
+            for j in 0..NW {
+                gj[row::ACCEL * NW + j] = ga[j];
+                gj[row::POWER * NW + j] = gp[j] / POWER_UNIT;
             }
-            gj[NW + FB] = 1.0;
+            gj[row::BRAKE * NW + FB] = 1.0;
             let sf_max = env[0].0 .1;
             let sf_min = env[0].1 .1;
             let sr_max = env[1].0 .1;
             let sr_min = env[1].1 .1;
-            gj[2 * NW + TF] = 1.0;
-            gj[2 * NW + V] = -veh.ratio * sf_max / TORQUE_UNIT;
-            gj[3 * NW + TF] = 1.0;
-            gj[3 * NW + V] = -veh.ratio * sf_min / TORQUE_UNIT;
-            gj[4 * NW + TR] = 1.0;
-            gj[4 * NW + V] = -veh.ratio * sr_max / TORQUE_UNIT;
-            gj[5 * NW + TR] = 1.0;
-            gj[5 * NW + V] = -veh.ratio * sr_min / TORQUE_UNIT;
-            gj[6 * NW + TF] = 1.0;
-            gj[6 * NW + TFP] = -1.0;
-            gj[7 * NW + TR] = 1.0;
-            gj[7 * NW + TRP] = -1.0;
-            gj[9 * NW + TF] = 1.0;
-            gj[10 * NW + TR] = 1.0;
+            gj[row::TF_MAX * NW + TF] = 1.0;
+            gj[row::TF_MAX * NW + V] = -veh.ratio * sf_max / TORQUE_UNIT;
+            gj[row::TF_MIN * NW + TF] = 1.0;
+            gj[row::TF_MIN * NW + V] = -veh.ratio * sf_min / TORQUE_UNIT;
+            gj[row::TR_MAX * NW + TR] = 1.0;
+            gj[row::TR_MAX * NW + V] = -veh.ratio * sr_max / TORQUE_UNIT;
+            gj[row::TR_MIN * NW + TR] = 1.0;
+            gj[row::TR_MIN * NW + V] = -veh.ratio * sr_min / TORQUE_UNIT;
+            gj[row::TF_RATE * NW + TF] = 1.0;
+            gj[row::TF_RATE * NW + TFP] = -1.0;
+            gj[row::TR_RATE * NW + TR] = 1.0;
+            gj[row::TR_RATE * NW + TRP] = -1.0;
+            gj[row::SIGN_F * NW + TF] = 1.0;
+            gj[row::SIGN_R * NW + TR] = 1.0;
             // Hessian of the Lagrangian
             let lam_v = lam_next[V];
             let lam_soc = lam_next[SOC];
             let c_aa = 2.0 * wt.w1;
-            let c_a = 2.0 * wt.w1 * kn.a + lam_v * dt + nu[0];
-            let c_p = wt.w2 - lam_soc * dt * i1 / cap + nu[8] / POWER_UNIT;
+            let c_a = 2.0 * wt.w1 * kn.a + lam_v * dt + nu[row::ACCEL];
+            let c_p = wt.w2 - lam_soc * dt * i1 / cap + nu[row::POWER] / POWER_UNIT;
             let c_pp = -lam_soc * dt * i2 / cap;
             let h = &mut out.hess[..NW * NW];
             // ga and gp vanish outside (v, T_f, T_r, F_b): the other

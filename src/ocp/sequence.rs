@@ -43,6 +43,8 @@ pub struct SequenceStats {
     pub iterations: Vec<usize>,
     /// Interior-point solves (phases) per update.
     pub phases: Vec<usize>,
+    /// Objective per update.
+    pub objectives: Vec<f64>,
     /// Solves that did not reach optimal/acceptable or violate > 1e-6.
     pub failures: usize,
     /// Largest max-violation seen.
@@ -98,17 +100,8 @@ pub fn run_sequence(
             None
         };
         let r = solve_instance_with(&mut ws, &inst, opts, warm_pd.as_ref());
-        if std::env::var_os("ECODRIVE_SEQ_TRACE").is_some() {
-            eprintln!(
-                "update {up}: {} it {} phases {} {:.2} ms J {:.3}",
-                r.status.as_str(),
-                r.iterations,
-                r.phases,
-                r.solve_time_s * 1e3,
-                r.objective
-            );
-        }
         stats.times.push(r.solve_time_s);
+        stats.objectives.push(r.objective);
         stats.iterations.push(r.iterations);
         stats.phases.push(r.phases);
         if !r.status.is_success() || r.max_violation > 1e-6 {

@@ -3,7 +3,10 @@
 #![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use super::instance::{OcpInstance, Trajectory};
-use super::problem::{soft_residuals, EcoOcp, SignPattern, BRAKE_UNIT, TORQUE_UNIT};
+use super::observer::{
+    FlipCandidate, NoOcpObserver, OcpObserver, PhaseInfo, PhaseKind, PhaseObserver, PhaseRecord,
+};
+use super::problem::{row, soft_residuals, var, EcoOcp, SignPattern, BRAKE_UNIT, TORQUE_UNIT};
 use crate::solver::{Options, SolveResult, Solver, Status, WarmStart};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
@@ -65,12 +68,9 @@ pub struct SolveOptions {
     /// slack no further than its barrier centre `μ₀/(sc·z)`
     /// ([`Options::warm_push_to_centre`]) instead of 1e-3. For the MPC's
     /// loose relaxed phase: a car standing at its hold line has position
-    /// rows with 1e-6 m of room and multipliers of 1e5, and the push put
-    /// them 1e-3 out of complementarity (15–20 iterations to recover, at
-    /// every update of a long red). Measured, `reproduce --no-noise`: total
-    /// iterations −2.5 %, the largest update 85 → 73 iterations, same
-    /// results; on cold strict solves it costs iterations (committed
-    /// instances 796 → 867), so it is off by default.
+    /// rows with little room and large multipliers, and the push puts them
+    /// far out of complementarity. It costs iterations on cold strict
+    /// solves, so it is off by default (docs/SOLVER.md, tuning log).
     pub phase_push_to_centre: bool,
 }
 
@@ -78,11 +78,8 @@ pub struct SolveOptions {
 /// ([`Options::max_scaled_gradient`]; IPOPT's default is 100). With a lead
 /// kilometres ahead the far-band pull dominates the gradient (J ≈ 10⁸),
 /// and at 100 the filter keeps accepting steps that trade feasibility for
-/// objective: cold solves of five instances exported where a car waits at
-/// or leaves a red line took 165–225 iterations, 68–186 at 10 (fewer on
-/// four). On the committed instance set: equal or fewer iterations on 24
-/// of 28 (884 → 796 in all), objectives within 1e-8·|J|; closed loop of
-/// `reproduce --no-noise`: 9 → 3 fallbacks (docs/SOLVER.md §2).
+/// objective; at 10 those solves take far fewer iterations
+/// (docs/SOLVER.md §2 and the tuning log).
 pub const OCP_MAX_SCALED_GRADIENT: f64 = 10.0;
 
 impl Default for SolveOptions {
@@ -169,6 +166,7 @@ pub fn initial_guess(inst: &OcpInstance) -> Vec<Vec<f64>> {
     let (mut d, mut v, mut soc) = (inst.initial.d, inst.initial.v, inst.initial.soc);
     let (mut tfp, mut trp) = (inst.initial.t_front, inst.initial.t_rear);
     for k in 0..=n {
+        // the states in the order of `var` (D, V, SOC, TF_PREV, TR_PREV)
         let mut wk = vec![d / 1.0, v, soc, tfp / TORQUE_UNIT, trp / TORQUE_UNIT];
         if k == n {
             w.push(wk);
@@ -220,6 +218,7 @@ pub fn initial_guess(inst: &OcpInstance) -> Vec<Vec<f64>> {
             p = inst.battery_power(v, tf, tr);
             shrink += 1;
         }
+        // the inputs (TF, TR, FB)
         wk.extend_from_slice(&[tf / TORQUE_UNIT, tr / TORQUE_UNIT, fb / BRAKE_UNIT]);
         w.push(wk);
         let a = inst.accel(k, v, tf, tr, fb);
@@ -245,12 +244,16 @@ pub fn to_trajectory(inst: &OcpInstance, w: &[Vec<f64>]) -> Trajectory {
         s: Vec::with_capacity(n),
     };
     for (k, wk) in w.iter().enumerate() {
-        t.x.push([wk[0], wk[1], wk[2]]);
+        t.x.push([wk[var::D], wk[var::V], wk[var::SOC]]);
         if k < n {
-            t.u.push([wk[5] * TORQUE_UNIT, wk[6] * TORQUE_UNIT, wk[7] * BRAKE_UNIT]);
+            t.u.push([
+                wk[var::TF] * TORQUE_UNIT,
+                wk[var::TR] * TORQUE_UNIT,
+                wk[var::FB] * BRAKE_UNIT,
+            ]);
         }
         if k >= 1 {
-            let (r1, r2) = soft_residuals(inst, k, wk[0], wk[1]);
+            let (r1, r2) = soft_residuals(inst, k, wk[var::D], wk[var::V]);
             t.s.push([r1.max(0.0), r2.max(0.0)]);
         }
     }
@@ -274,15 +277,15 @@ fn pattern_from(
             if let Some(p) = forced_sign(inst, k) {
                 return p;
             }
-            let (tf, tr) = (w[k][5], w[k][6]);
-            if tf.abs() + tr.abs() < 1e-5 {
+            let (tf, tr) = (w[k][var::TF], w[k][var::TR]);
+            if tf.abs() + tr.abs() < TORQUE_AT_ZERO {
                 if let Some((zl, zh)) = z {
-                    let push_neg = zl[k][9] + zl[k][10];
-                    let push_pos = zh[k][9] + zh[k][10];
-                    if push_neg > push_pos + 1e-9 {
+                    let push_neg = zl[k][row::SIGN_F] + zl[k][row::SIGN_R];
+                    let push_pos = zh[k][row::SIGN_F] + zh[k][row::SIGN_R];
+                    if push_neg > push_pos + PUSH_EPS {
                         return SignPattern::Negative;
                     }
-                    if push_pos > push_neg + 1e-9 {
+                    if push_pos > push_neg + PUSH_EPS {
                         return SignPattern::Positive;
                     }
                 }
@@ -322,7 +325,7 @@ pub fn forced_sign(inst: &OcpInstance, k: usize) -> Option<SignPattern> {
 /// leaves no residual in those rows.
 fn project(w: &mut [Vec<f64>], pattern: &[SignPattern]) {
     for (k, p) in pattern.iter().enumerate() {
-        for (j, jp) in [(5, 3), (6, 4)] {
+        for (j, jp) in [(var::TF, var::TF_PREV), (var::TR, var::TR_PREV)] {
             let t = match p {
                 SignPattern::Positive => w[k][j].max(0.0),
                 SignPattern::Negative => w[k][j].min(0.0),
@@ -337,6 +340,29 @@ fn project(w: &mut [Vec<f64>], pattern: &[SignPattern]) {
         }
     }
 }
+
+/// μ₀ of the relaxed (or only) solve of an MPC update, started from the
+/// shifted previous solution.
+pub const WARM_MU_SHIFT: f64 = 1e-5;
+/// μ₀ of the fixed-pattern solve started from the relaxed solution.
+pub const WARM_MU_FIXED: f64 = 1e-6;
+/// μ₀ of a refinement solve started from the fixed-pattern solution.
+pub const WARM_MU_REFINE: f64 = 1e-7;
+/// A failed fixed-pattern solve whose primal residual is above this is
+/// repeated with a cold dual start (`Runner::run_fixed`).
+const FIXED_RETRY_PRIMAL_INF: f64 = 1e-6;
+/// A torque (internal units) this close to zero sits at zero for the sign
+/// pattern and the flip candidates.
+const TORQUE_AT_ZERO: f64 = 1e-5;
+/// Sign-row multiplier pushes (internal units) that differ by less than
+/// this are a tie; a candidate's push must exceed it.
+const PUSH_EPS: f64 = 1e-9;
+/// Flip candidates must promise a first-order gain of this times
+/// `max(1, |J|)`.
+const FLIP_MIN_GAIN_REL: f64 = 1e-5;
+/// A refinement trial replaces the solution if it lowers J by more than
+/// this times `max(1, |J|)` (or the solution had failed).
+const FLIP_SIGNIFICANT_REL: f64 = 1e-8;
 
 /// Reusable solver workspace (keeps the interior-point buffers between
 /// solves of the same horizon, e.g. across MPC updates).
@@ -354,11 +380,12 @@ struct Runner<'a> {
     t0: Instant,
     iterations: usize,
     phases: usize,
+    obs: &'a mut dyn OcpObserver,
 }
 
 impl Runner<'_> {
-    fn run(&mut self, pattern: &[SignPattern], start: &WarmStart) -> SolveResult {
-        self.run_tol(pattern, start, None, false)
+    fn run(&mut self, kind: PhaseKind, pattern: &[SignPattern], start: &WarmStart) -> SolveResult {
+        self.run_tol(kind, pattern, start, None, false)
     }
 
     /// The fixed-pattern solve from the projected relaxed point. Projecting
@@ -368,15 +395,15 @@ impl Runner<'_> {
     /// boundary). If that solve fails, it is repeated from the same primal
     /// point with a cold dual start (fresh slacks and μ₀).
     fn run_fixed(&mut self, pattern: &[SignPattern], ws: WarmStart) -> SolveResult {
-        let r = self.run(pattern, &ws);
-        if r.status.is_success() || r.primal_inf <= 1e-6 {
+        let r = self.run(PhaseKind::Fixed, pattern, &ws);
+        if r.status.is_success() || r.primal_inf <= FIXED_RETRY_PRIMAL_INF {
             return r;
         }
         let cold = WarmStart {
             w: ws.w,
             ..Default::default()
         };
-        let r2 = self.run(pattern, &cold);
+        let r2 = self.run(PhaseKind::FixedColdRetry, pattern, &cold);
         if better(&r2, &r) {
             r2
         } else {
@@ -393,6 +420,7 @@ impl Runner<'_> {
     /// barrier.
     fn run_tol(
         &mut self,
+        kind: PhaseKind,
         pattern: &[SignPattern],
         start: &WarmStart,
         tol: Option<f64>,
@@ -421,7 +449,23 @@ impl Runner<'_> {
             self.ws.solver = Some(Solver::new(prob));
         }
         let solver = self.ws.solver.as_mut().expect("workspace");
-        let r = solver.solve(prob, &o, start);
+        let phase = PhaseInfo {
+            index: self.phases,
+            kind,
+        };
+        self.obs.phase_start(&phase);
+        let mut po = PhaseObserver {
+            phase,
+            inner: &mut *self.obs,
+        };
+        let r = solver.solve_observed(prob, &o, start, &mut po);
+        self.obs.phase_end(&PhaseRecord {
+            phase,
+            status: r.status,
+            iterations: r.iterations,
+            objective: r.objective,
+            primal_inf: r.primal_inf,
+        });
         self.iterations += r.iterations;
         self.phases += 1;
         r
@@ -485,42 +529,48 @@ fn warm_from(r: &SolveResult, mu: f64) -> WarmStart {
 ///
 /// A candidate must promise a first-order gain `push·Δ` (Δ = the largest
 /// torque move one stage allows, `torque_rate_max·dt`) of at least
-/// `min_gain` (the objective tolerance); returned as (stage, push, both
-/// torques at zero), strongest first.
+/// `min_gain` (the objective tolerance); returned strongest first.
 fn flip_candidates(
     inst: &OcpInstance,
     r: &SolveResult,
     pattern: &[SignPattern],
     delta: f64,
     min_gain: f64,
-) -> Vec<(usize, f64, bool)> {
+) -> Vec<FlipCandidate> {
     let mut out = Vec::new();
-    let thr = (min_gain / delta.max(1e-12)).max(1e-9);
-    let zero = 1e-5;
+    let thr = (min_gain / delta.max(1e-12)).max(PUSH_EPS);
+    let zero = TORQUE_AT_ZERO;
     let n = pattern.len();
     for (k, p) in pattern.iter().enumerate() {
         if forced_sign(inst, k).is_some() {
             continue;
         }
-        let (tf, tr) = (r.w[k][5], r.w[k][6]);
-        // rows 9 and 10 are the sign rows
+        let (tf, tr) = (r.w[k][var::TF], r.w[k][var::TR]);
         let (pf, pr) = match p {
-            SignPattern::Positive => (r.z_lo[k][9], r.z_lo[k][10]),
-            SignPattern::Negative => (r.z_hi[k][9], r.z_hi[k][10]),
+            SignPattern::Positive => (r.z_lo[k][row::SIGN_F], r.z_lo[k][row::SIGN_R]),
+            SignPattern::Negative => (r.z_hi[k][row::SIGN_F], r.z_hi[k][row::SIGN_R]),
             SignPattern::Free => continue,
         };
         let both_zero = tf.abs() <= zero && tr.abs() <= zero;
         if both_zero && pf.max(pr) > thr {
-            out.push((k, pf.max(pr), true));
+            out.push(FlipCandidate {
+                stage: k,
+                push: pf.max(pr),
+                both_zero: true,
+            });
             continue;
         }
         let boundary = (k > 0 && pattern[k - 1] != *p) || (k + 1 < n && pattern[k + 1] != *p);
         let pinned_push = (tf.abs() <= zero && pf > thr) || (tr.abs() <= zero && pr > thr);
         if boundary && pinned_push {
-            out.push((k, pf.max(pr), false));
+            out.push(FlipCandidate {
+                stage: k,
+                push: pf.max(pr),
+                both_zero: false,
+            });
         }
     }
-    out.sort_by(|a, b| b.1.total_cmp(&a.1));
+    out.sort_by(|a, b| b.push.total_cmp(&a.push));
     out
 }
 
@@ -557,6 +607,19 @@ pub fn solve_instance_with(
     opts: &SolveOptions,
     warm: Option<&PrimalDual>,
 ) -> OcpResult {
+    solve_instance_observed(ws, inst, opts, warm, &mut NoOcpObserver)
+}
+
+/// [`solve_instance_with`], reporting its phases, iterates and flip
+/// candidates to `obs` (see [`super::observer`]). The result does not
+/// depend on the observer.
+pub fn solve_instance_observed(
+    ws: &mut OcpWorkspace,
+    inst: &OcpInstance,
+    opts: &SolveOptions,
+    warm: Option<&PrimalDual>,
+    obs: &mut dyn OcpObserver,
+) -> OcpResult {
     let t0 = Instant::now();
     let n = inst.n();
     let mut runner = Runner {
@@ -567,6 +630,7 @@ pub fn solve_instance_with(
         t0,
         iterations: 0,
         phases: 0,
+        obs,
     };
     let free = vec![SignPattern::Free; n];
     let (mut res, mut pattern) = match warm {
@@ -576,26 +640,33 @@ pub fn solve_instance_with(
                 lam: Some(pd.lam.clone()),
                 z_lo: Some(pd.z_lo.clone()),
                 z_hi: Some(pd.z_hi.clone()),
-                mu: Some(1e-5),
+                mu: Some(WARM_MU_SHIFT),
             };
             if inst.options.same_sign_torques && opts.warm_relaxed_first {
-                let relaxed = runner.run_tol(&free, &start, opts.relaxed_tol, true);
+                let relaxed =
+                    runner.run_tol(PhaseKind::Relaxed, &free, &start, opts.relaxed_tol, true);
                 if relaxed.status == Status::Infeasible {
                     // The fixed-pattern problem is a restriction of the
                     // relaxed one: infeasible too.
                     return runner.finish(relaxed, free);
                 }
                 let pattern = pattern_from(inst, &relaxed.w, None, n);
-                let mut ws = warm_into(relaxed, 1e-6);
+                let mut ws = warm_into(relaxed, WARM_MU_FIXED);
                 project(&mut ws.w, &pattern);
                 (runner.run_fixed(&pattern, ws), pattern)
             } else if inst.options.same_sign_torques {
                 let pattern = pattern_from(inst, &pd.w, Some((&pd.z_lo, &pd.z_hi)), n);
                 let mut start = start;
                 project(&mut start.w, &pattern);
-                (runner.run_tol(&pattern, &start, None, true), pattern)
+                (
+                    runner.run_tol(PhaseKind::Fixed, &pattern, &start, None, true),
+                    pattern,
+                )
             } else {
-                (runner.run_tol(&free, &start, None, true), free.clone())
+                (
+                    runner.run_tol(PhaseKind::Relaxed, &free, &start, None, true),
+                    free.clone(),
+                )
             }
         }
         None => {
@@ -603,13 +674,13 @@ pub fn solve_instance_with(
                 w: initial_guess(inst),
                 ..Default::default()
             };
-            let relaxed = runner.run(&free, &start);
+            let relaxed = runner.run(PhaseKind::Relaxed, &free, &start);
             if relaxed.status == Status::Infeasible {
                 return runner.finish(relaxed, free);
             }
             if inst.options.same_sign_torques {
                 let pattern = pattern_from(inst, &relaxed.w, None, n);
-                let mut ws = warm_into(relaxed, 1e-6);
+                let mut ws = warm_into(relaxed, WARM_MU_FIXED);
                 project(&mut ws.w, &pattern);
                 (runner.run_fixed(&pattern, ws), pattern)
             } else {
@@ -623,19 +694,14 @@ pub fn solve_instance_with(
         } else {
             opts.refine_rounds
         };
-        for _ in 0..rounds {
+        for round in 0..rounds {
             if t0.elapsed().as_secs_f64() > opts.max_time_s {
                 break;
             }
             let delta = inst.limits.torque_rate_max * inst.horizon.dt / TORQUE_UNIT;
-            let min_gain = 1e-5 * res.objective.abs().max(1.0);
+            let min_gain = FLIP_MIN_GAIN_REL * res.objective.abs().max(1.0);
             let flips = flip_candidates(inst, &res, &pattern, delta, min_gain);
-            if std::env::var_os("ECODRIVE_SEQ_TRACE").is_some() {
-                eprintln!(
-                    "flips {:?} it so far {} J {}",
-                    flips, runner.iterations, res.objective
-                );
-            }
+            runner.obs.flip_candidates(round, &flips);
             if flips.is_empty() {
                 break;
             }
@@ -644,9 +710,10 @@ pub fn solve_instance_with(
             let mut trials: Vec<Vec<usize>> = Vec::new();
             // both-zero stages flip together (a run of them is one event);
             // switch-point moves only where no neighbour moves too
-            let mut set: Vec<usize> = flips.iter().filter(|c| c.2).map(|c| c.0).collect();
-            for &(k, _, both) in &flips {
-                if !both && !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
+            let mut set: Vec<usize> = flips.iter().filter(|c| c.both_zero).map(|c| c.stage).collect();
+            for c in &flips {
+                let k = c.stage;
+                if !c.both_zero && !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
                     set.push(k);
                 }
             }
@@ -656,7 +723,7 @@ pub fn solve_instance_with(
             } else {
                 opts.max_single_flips
             };
-            for &(k, _, _) in flips.iter().take(singles) {
+            for k in flips.iter().take(singles).map(|c| c.stage) {
                 if trials.iter().all(|t| t != &vec![k]) {
                     trials.push(vec![k]);
                 }
@@ -674,10 +741,10 @@ pub fn solve_instance_with(
                         SignPattern::Free => SignPattern::Free,
                     };
                 }
-                let ws = warm_from(&res, 1e-7);
-                let r2 = runner.run(&p2, &ws);
+                let ws = warm_from(&res, WARM_MU_REFINE);
+                let r2 = runner.run(PhaseKind::Refinement, &p2, &ws);
                 let significant =
-                    r2.objective < res.objective - 1e-8 * res.objective.abs().max(1.0);
+                    r2.objective < res.objective - FLIP_SIGNIFICANT_REL * res.objective.abs().max(1.0);
                 if better(&r2, &res) && (significant || !res.status.is_success()) {
                     res = r2;
                     pattern = p2;
@@ -702,23 +769,26 @@ pub fn shift(pd: &PrimalDual, steps: usize) -> PrimalDual {
     for k in 0..=n {
         let src = (k + steps).min(n);
         // states from `src`, inputs from the last stage that has them
-        out.w[k][..5].copy_from_slice(&pd.w[src][..5]);
+        out.w[k][var::STATES].copy_from_slice(&pd.w[src][var::STATES]);
         if k < n {
             let usrc = src.min(n - 1);
-            out.w[k][5..8].copy_from_slice(&pd.w[usrc][5..8]);
+            out.w[k][var::INPUTS].copy_from_slice(&pd.w[usrc][var::INPUTS]);
         }
         out.lam[k].copy_from_slice(&pd.lam[src]);
-        // row multipliers: control rows (11) then state rows (3)
+        // row multipliers: control rows from the last stage that has
+        // them, state rows (the last rows of every stage k ≥ 1) from `src`
         for (dst, srcv) in [(&mut out.z_lo, &pd.z_lo), (&mut out.z_hi, &pd.z_hi)] {
             if k < n {
                 let csrc = src.min(n - 1);
-                dst[k][..11].copy_from_slice(&srcv[csrc][..11]);
+                dst[k][row::CTRL].copy_from_slice(&srcv[csrc][row::CTRL]);
             }
             if k >= 1 {
                 let st = &srcv[src];
-                let (ls, ld) = (st.len(), dst[k].len());
-                let rows = [st[ls - 3], st[ls - 2], st[ls - 1]];
-                dst[k][ld - 3..].copy_from_slice(&rows);
+                let from = row::state_rows(st.len());
+                let to = row::state_rows(dst[k].len());
+                let mut rows = [0.0; row::N_STATE];
+                rows.copy_from_slice(&st[from]);
+                dst[k][to].copy_from_slice(&rows);
             }
         }
     }
@@ -735,7 +805,7 @@ pub fn shift_for(inst: &OcpInstance, pd: &PrimalDual, steps: usize) -> PrimalDua
     let prob = EcoOcp::new(inst);
     let mut v = StageValues {
         cost: 0.0,
-        f: vec![0.0; 5],
+        f: vec![0.0; var::NX],
         g: vec![0.0; prob.dims(1).ng],
     };
     let start = n.saturating_sub(steps + 1);
@@ -743,7 +813,7 @@ pub fn shift_for(inst: &OcpInstance, pd: &PrimalDual, steps: usize) -> PrimalDua
         if prob.eval_values(k, &out.w[k], &mut v).is_err() {
             break;
         }
-        out.w[k + 1][..5].copy_from_slice(&v.f);
+        out.w[k + 1][var::STATES].copy_from_slice(&v.f);
     }
     out
 }
