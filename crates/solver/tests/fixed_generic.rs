@@ -1,4 +1,4 @@
-//! The fixed-size stage kernels (`src/solver/fixed.rs`, used for common
+//! The fixed-size stage kernels (`crates/solver/src/fixed.rs`, used for common
 //! `(nx, nu)`) and the generic runtime-size kernels must give the same
 //! iterates: the same toy OCP is solved with nx = 2 (a fixed-size shape)
 //! and padded with inert states to nx = 9 (no fixed-size instance, generic
