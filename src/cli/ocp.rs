@@ -3,8 +3,8 @@
 
 use anyhow::Context;
 use clap::{Args, Subcommand};
-use ecodrive::ocp::sequence::{run_sequence, summary};
 use ecodrive::ocp::observer::OcpRecorder;
+use ecodrive::ocp::sequence::{run_sequence, summary};
 use ecodrive::ocp::{solve_instance_observed, OcpInstance, OcpWorkspace, SolveOptions};
 use ecodrive::solver::IterationRecord;
 use std::path::PathBuf;
@@ -173,15 +173,16 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
 /// regularization; `ls` the line-search trials of the step to the row's
 /// iterate, `*` if that line search failed).
 fn trace_table(rec: &OcpRecorder) -> String {
+    const TRACE_HEADER: &str =
+        "iter        objective    inf_pr   inf_du    compl   lg(mu)  lg(rg)  alpha_du alpha_pr ls";
     use std::fmt::Write;
     let mut out = String::new();
     for p in &rec.phases {
         let _ = writeln!(
             out,
-            "phase {} ({})\n{}",
+            "phase {} ({})\n{TRACE_HEADER}",
             p.phase.index + 1,
             p.phase.kind.as_str(),
-            "iter        objective    inf_pr   inf_du    compl   lg(mu)  lg(rg)  alpha_du alpha_pr ls"
         );
         for (_, r) in rec.iterations.iter().filter(|(ph, _)| *ph == p.phase) {
             let _ = writeln!(out, "{}", trace_row(r));

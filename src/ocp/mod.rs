@@ -12,6 +12,6 @@ pub mod solve;
 
 pub use instance::{OcpInstance, Trajectory};
 pub use solve::{
-    shift, shift_for, solve_instance, solve_instance_observed, solve_instance_with, OcpResult, OcpSolution, OcpWorkspace,
-    PrimalDual, SolveOptions,
+    shift, shift_for, solve_instance, solve_instance_observed, solve_instance_with, OcpResult,
+    OcpSolution, OcpWorkspace, PrimalDual, SolveOptions,
 };

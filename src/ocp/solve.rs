@@ -710,7 +710,11 @@ pub fn solve_instance_observed(
             let mut trials: Vec<Vec<usize>> = Vec::new();
             // both-zero stages flip together (a run of them is one event);
             // switch-point moves only where no neighbour moves too
-            let mut set: Vec<usize> = flips.iter().filter(|c| c.both_zero).map(|c| c.stage).collect();
+            let mut set: Vec<usize> = flips
+                .iter()
+                .filter(|c| c.both_zero)
+                .map(|c| c.stage)
+                .collect();
             for c in &flips {
                 let k = c.stage;
                 if !c.both_zero && !set.iter().any(|&j| j + 1 == k || k + 1 == j) {
@@ -743,8 +747,8 @@ pub fn solve_instance_observed(
                 }
                 let ws = warm_from(&res, WARM_MU_REFINE);
                 let r2 = runner.run(PhaseKind::Refinement, &p2, &ws);
-                let significant =
-                    r2.objective < res.objective - FLIP_SIGNIFICANT_REL * res.objective.abs().max(1.0);
+                let significant = r2.objective
+                    < res.objective - FLIP_SIGNIFICANT_REL * res.objective.abs().max(1.0);
                 if better(&r2, &res) && (significant || !res.status.is_success()) {
                     res = r2;
                     pattern = p2;

@@ -15,9 +15,9 @@ pub(crate) fn update_barrier(opts: &Options, e: &Errors, mu: &mut f64) -> bool {
         if emu > b.barrier_tol_factor * *mu || *mu <= opts.mu_min {
             break;
         }
-        let new_mu = (opts.tol / b.mu_target_tol_divisor).max(opts.mu_min).max(
-            (b.mu_linear_decrease_factor * *mu).min(mu.powf(b.mu_superlinear_decrease_power)),
-        );
+        let new_mu = (opts.tol / b.mu_target_tol_divisor)
+            .max(opts.mu_min)
+            .max((b.mu_linear_decrease_factor * *mu).min(mu.powf(b.mu_superlinear_decrease_power)));
         if new_mu >= *mu {
             break;
         }

@@ -1,6 +1,7 @@
 //! The starting point: primal variables from the start, the objective
 //! scaling, slacks and multipliers (cold or warm), and the initial barrier
 //! parameter.
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use crate::workspace::Solver;
 use crate::{OcpProblem, Options, WarmStart};
@@ -115,7 +116,9 @@ impl Solver {
                 sd.z_unknown[j] = warm && known.is_none();
                 s.it.z[j] = match known {
                     Some(z) => {
-                        let z = (z * sc).max(so.warm_z_centre_frac * mu / sj).max(so.warm_z_min);
+                        let z = (z * sc)
+                            .max(so.warm_z_centre_frac * mu / sj)
+                            .max(so.warm_z_min);
                         if reset {
                             // keep the warm multipliers' pattern, but
                             // within a band around the raised barrier's

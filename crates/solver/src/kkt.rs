@@ -55,7 +55,10 @@ impl Solver {
             let gj = &s.eval.der.gjac;
             let (rsig, reta) = (&s.rows.sig, &s.rows.eta);
             for (a, qa) in s.kkt.q.iter_mut().enumerate() {
-                let (lo, hi) = (s.sides.sp.c_ptr[a] as usize, s.sides.sp.c_ptr[a + 1] as usize);
+                let (lo, hi) = (
+                    s.sides.sp.c_ptr[a] as usize,
+                    s.sides.sp.c_ptr[a + 1] as usize,
+                );
                 let mut acc = *qa;
                 for &(g, i) in &s.sides.sp.c_ent[lo..hi] {
                     acc += gj[g as usize] * reta[i as usize];
@@ -277,7 +280,11 @@ impl Solver {
             if k > 0 {
                 s.kkt.pv[..nx].copy_from_slice(&qbar[..nx]);
                 for l in 0..nu {
-                    axpy(-s.kkt.kv[l], &s.kkt.sbar[l * nx..(l + 1) * nx], &mut s.kkt.pv[..nx]);
+                    axpy(
+                        -s.kkt.kv[l],
+                        &s.kkt.sbar[l * nx..(l + 1) * nx],
+                        &mut s.kkt.pv[..nx],
+                    );
                 }
             }
         }
@@ -306,7 +313,15 @@ impl Solver {
                 let done = with_fixed!(
                     nx,
                     nu,
-                    rhs_fwd_stage(&mut s.step.dw, &s.kkt.rl, &s.kkt.sbar, &s.kkt.kv, next, dx1, lam1),
+                    rhs_fwd_stage(
+                        &mut s.step.dw,
+                        &s.kkt.rl,
+                        &s.kkt.sbar,
+                        &s.kkt.kv,
+                        next,
+                        dx1,
+                        lam1
+                    ),
                     None
                 );
                 if done.is_some() {
@@ -338,7 +353,10 @@ impl Solver {
                 }
                 for i in 0..nx1 {
                     let mut v = nxt.kkt.pv[i];
-                    for (pv, dv) in nxt.kkt.pm[i * nx1..(i + 1) * nx1].iter().zip(&nxt.step.dw[..nx1]) {
+                    for (pv, dv) in nxt.kkt.pm[i * nx1..(i + 1) * nx1]
+                        .iter()
+                        .zip(&nxt.step.dw[..nx1])
+                    {
                         v += pv * dv;
                     }
                     nxt.step.lam_plus[i] = v;

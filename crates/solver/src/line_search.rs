@@ -2,6 +2,7 @@
 //! θ = ℓ1 norm of the dynamics and side residuals, φ = scaled objective −
 //! μ·Σ ln s; switching condition with Armijo, filter reset on a change of
 //! μ; the accepted step and the multiplier safeguard.
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use crate::residuals::{all_finite, Measures};
 use crate::settings::{BarrierOptions, LineSearchOptions};
@@ -95,7 +96,9 @@ impl Solver {
                     best_theta = tt;
                     best_alpha = Some(alpha);
                 }
-                if tt <= filter.theta_max && trial_acceptable(ls, filter, theta, phi_now, tt, pt, alpha, dphi) {
+                if tt <= filter.theta_max
+                    && trial_acceptable(ls, filter, theta, phi_now, tt, pt, alpha, dphi)
+                {
                     accepted = Some(m);
                     break;
                 }
@@ -187,7 +190,10 @@ fn trial_acceptable(
     } else if (tt <= (1.0 - ls.gamma_theta) * theta || pt <= phi_now - ls.gamma_phi * theta)
         && filter.acceptable(tt, pt)
     {
-        filter.add((1.0 - ls.gamma_theta) * theta, phi_now - ls.gamma_phi * theta);
+        filter.add(
+            (1.0 - ls.gamma_theta) * theta,
+            phi_now - ls.gamma_phi * theta,
+        );
         return true;
     }
     theta < ls.tiny_theta && (pt - phi_now).abs() <= ls.tiny_phi_rel * phi_now.abs().max(1.0)

@@ -93,4 +93,3 @@ pub trait OcpProblem {
         self.eval_derivs(k, w, &lam, &nu, out)
     }
 }
-

@@ -1,6 +1,7 @@
 //! Evaluation and residuals: the problem's derivatives at the iterate, the
 //! optimality errors (dual, primal, complementarity) and the filter's
 //! measures θ (infeasibility) and φ (barrier objective).
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use crate::workspace::{Solver, Stage};
 use crate::OcpProblem;
@@ -25,7 +26,9 @@ pub(crate) struct Errors {
 impl Errors {
     /// The scaled optimality error `E_0` the tolerance is compared with.
     pub fn optimality(&self) -> f64 {
-        (self.dual / self.sd).max(self.primal).max(self.c0 / self.sc)
+        (self.dual / self.sd)
+            .max(self.primal)
+            .max(self.c0 / self.sc)
     }
 
     /// The barrier problem's error `E_μ`.

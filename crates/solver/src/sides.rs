@@ -2,6 +2,7 @@
 //! `h = σ·(g − b) ≥ 0` (σ = +1, b = lo for a lower side; σ = −1, b = hi for
 //! an upper side) with a slack `s > 0` (`h − s = 0`, infeasible start
 //! allowed) and a multiplier `z > 0`.
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use crate::workspace::Solver;
 use crate::OcpProblem;

@@ -5,6 +5,7 @@
 //! (bounds, sparsity, per-row sums), the sides (one per finite bound, see
 //! `sides.rs`), the iterate, the Newton step, the trial point of the line
 //! search, the evaluated derivatives and the Riccati factorization.
+#![allow(clippy::needless_range_loop)] // index loops are the clearest form of these small dense kernels
 
 use crate::{OcpProblem, StageDerivs, StageValues};
 

@@ -4,7 +4,8 @@
 #![allow(clippy::needless_range_loop)]
 
 use ecodrive_solver::{
-    self as solver, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, Status, WarmStart,
+    self as solver, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, Status,
+    WarmStart,
 };
 
 /// Double integrator `p' = p + h·v, v' = v + h·a`, cost
