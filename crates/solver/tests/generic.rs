@@ -4,8 +4,8 @@
 #![allow(clippy::needless_range_loop)]
 
 use ecodrive_solver::{
-    self as solver, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, Status,
-    WarmStart,
+    self as solver, EvalError, OcpProblem, Options, Recorder, Solver, StageDerivs, StageDims,
+    StageValues, Status, WarmStart,
 };
 
 /// Double integrator `p' = p + h·v, v' = v + h·a`, cost
@@ -377,4 +377,36 @@ fn solver_warm_start_with_rows_that_gain_a_bound() {
         warm.z_hi.iter().take(40).any(|z| z[2] > 1e-3)
             || warm.z_lo.iter().take(40).any(|z| z[2] > 1e-3)
     );
+}
+
+/// An observer sees every iterate and changes nothing: the observed solve
+/// returns bitwise the same point, and the records agree with the result.
+#[test]
+fn solver_observer_records_without_changing_iterates() {
+    let prob = problem(3.0);
+    let opts = Options::default();
+    let plain = solver::solve(&prob, &opts, &WarmStart::default());
+    let mut rec = Recorder::default();
+    let observed = Solver::new(&prob).solve_observed(&prob, &opts, &WarmStart::default(), &mut rec);
+    assert_eq!(plain.iterations, observed.iterations);
+    assert_eq!(plain.status, observed.status);
+    assert_eq!(plain.objective.to_bits(), observed.objective.to_bits());
+    for (a, b) in plain.w.iter().zip(&observed.w) {
+        assert!(a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()));
+    }
+    // one record per iterate, numbered in order, the first without a step
+    assert_eq!(rec.records.len(), plain.iterations + 1);
+    assert!(rec.records.iter().enumerate().all(|(i, r)| r.iter == i));
+    let first = &rec.records[0];
+    assert_eq!((first.alpha_pr, first.ls_trials), (0.0, 0));
+    // every later record carries the step that led to it
+    assert!(rec.records[1..]
+        .iter()
+        .all(|r| r.ls_trials >= 1 && r.alpha_pr > 0.0 && r.alpha_pr <= 1.0));
+    // μ never increases; the last record is the returned point
+    assert!(rec.records.windows(2).all(|p| p[1].mu <= p[0].mu));
+    let last = rec.records.last().expect("records");
+    assert_eq!(last.objective.to_bits(), plain.objective.to_bits());
+    assert_eq!(last.inf_pr.to_bits(), plain.primal_inf.to_bits());
+    assert!(rec.records.iter().all(|r| r.regularization >= 0.0));
 }
