@@ -105,9 +105,14 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                     .traj
                     .u
                     .iter()
-                    .map(|u| -(u[0] * u[1]))
+                    .map(|&[tf, tr, _]| -(tf * tr))
                     .fold(0.0f64, f64::max);
-                let stages = res.traj.u.iter().filter(|u| u[0] * u[1] < -1e-6).count();
+                let stages = res
+                    .traj
+                    .u
+                    .iter()
+                    .filter(|&&[tf, tr, _]| tf * tr < -1e-6)
+                    .count();
                 eprintln!("relaxed plan: same-sign violated on {stages} stages, worst T_f·T_r = {:.3e} N²m²", -worst);
             }
             eprintln!(

@@ -888,14 +888,15 @@ impl OcpInstance {
         let mut x = Vec::with_capacity(u.len() + 1);
         let mut s = [self.initial.d, self.initial.v, self.initial.soc];
         x.push(s);
-        for (k, uk) in u.iter().enumerate() {
-            let a = self.accel(k, s[1], uk[0], uk[1], uk[2]);
-            let p = self.battery_power(s[1], uk[0], uk[1]);
+        for (k, &[tf, tr, fb]) in u.iter().enumerate() {
+            let [d, v, soc] = s;
+            let a = self.accel(k, v, tf, tr, fb);
+            let p = self.battery_power(v, tf, tr);
             let i = self.battery_current(p);
             s = [
-                s[0] + dt * s[1],
-                s[1] + dt * a,
-                s[2] - dt * i / self.battery.capacity_as,
+                d + dt * v,
+                v + dt * a,
+                soc - dt * i / self.battery.capacity_as,
             ];
             x.push(s);
         }
@@ -940,11 +941,11 @@ impl OcpInstance {
             let p = self.battery_power(v, tf, tr);
             let cur = self.battery_current(p);
             j += w.w1 * a * a + w.w2 * p;
-            let nx = t.x[k + 1];
-            viol((nx[0] - (d + dt * v)).abs(), "dynamics d", k);
-            viol((nx[1] - (v + dt * a)).abs(), "dynamics v", k);
+            let [d_next, v_next, soc_next] = t.x[k + 1];
+            viol((d_next - (d + dt * v)).abs(), "dynamics d", k);
+            viol((v_next - (v + dt * a)).abs(), "dynamics v", k);
             viol(
-                (nx[2] - (soc - dt * cur / self.battery.capacity_as)).abs(),
+                (soc_next - (soc - dt * cur / self.battery.capacity_as)).abs(),
                 "dynamics soc",
                 k,
             );

@@ -85,13 +85,13 @@ pub fn run_sequence(
         inst.lead.d = ld[s0..s0 + n + 1].to_vec();
         inst.lead.v = lv[s0..s0 + n + 1].to_vec();
         if let Some(p) = &prev {
-            let x = p.traj.x[shift_steps];
-            let u = p.traj.u[shift_steps - 1];
-            inst.initial.d = x[0];
-            inst.initial.v = x[1].max(0.0);
-            inst.initial.soc = x[2];
-            inst.initial.t_front = u[0];
-            inst.initial.t_rear = u[1];
+            let [d, v, soc] = p.traj.x[shift_steps];
+            let [t_front, t_rear, _] = p.traj.u[shift_steps - 1];
+            inst.initial.d = d;
+            inst.initial.v = v.max(0.0);
+            inst.initial.soc = soc;
+            inst.initial.t_front = t_front;
+            inst.initial.t_rear = t_rear;
         }
         let warm_pd = if warm {
             prev.as_ref()
@@ -108,7 +108,7 @@ pub fn run_sequence(
             stats.failures += 1;
         }
         stats.worst_violation = stats.worst_violation.max(r.max_violation);
-        if r.traj.u.iter().any(|u| u[0] * u[1] < -1e-6) {
+        if r.traj.u.iter().any(|&[tf, tr, _]| tf * tr < -1e-6) {
             stats.same_sign_violations += 1;
         }
         prev = Some(r);
