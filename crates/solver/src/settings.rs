@@ -216,7 +216,12 @@ impl Default for BarrierOptions {
 
 /// The inertia correction: when a reduced input Hessian is not positive
 /// definite, a primal regularization `δ_w·I` is added to every stage
-/// Hessian and the Riccati factorization repeated (IPOPT's schedule).
+/// Hessian and the Riccati factorization repeated (IPOPT's schedule; its
+/// `IpPDPerturbationHandler` calls these `delta_xs_init`, `delta_xs_min`,
+/// `delta_xs_max`, `delta_xs_first_inc_fact`, `delta_xs_inc_fact`,
+/// `delta_xs_dec_fact`). There is no dual regularization δ_c: with `x_0`
+/// fixed and the dynamics eliminated by the recursion, only the primal
+/// block can have the wrong inertia.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InertiaOptions {
     /// First δ_w when no earlier solve needed one (IPOPT's
