@@ -24,7 +24,8 @@
 //!   instantaneous optimal split.
 //! - [`scenario`] — traffic scenarios (lead trajectory + signals), the SUMO
 //!   importer.
-//! - [`solver`] — the structure-exploiting interior-point OCP solver.
+//! - [`solver`] — the structure-exploiting interior-point OCP solver (the
+//!   `ecodrive-solver` crate, re-exported).
 //! - [`ocp`] — the eco-driving optimal control problem and its interchange
 //!   format.
 //! - [`mpc`] — the model predictive controller: prediction, signal
@@ -83,11 +84,11 @@ pub mod ocp;
 pub mod report;
 pub mod scenario;
 pub mod sim;
-pub mod solver;
 pub mod study;
 
 pub use car::Car;
 pub use controller::Controller;
+pub use ecodrive_solver as solver;
 pub use error::Error;
 pub use scenario::{Road, Scenario};
 pub use sim::ClosedLoop;

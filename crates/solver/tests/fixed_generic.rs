@@ -1,4 +1,4 @@
-//! The fixed-size stage kernels (`src/solver/fixed.rs`, used for common
+//! The fixed-size stage kernels (`crates/solver/src/fixed.rs`, used for common
 //! `(nx, nu)`) and the generic runtime-size kernels must give the same
 //! iterates: the same toy OCP is solved with nx = 2 (a fixed-size shape)
 //! and padded with inert states to nx = 9 (no fixed-size instance, generic
@@ -6,8 +6,8 @@
 //! point.
 #![allow(clippy::needless_range_loop)]
 
-use ecodrive::solver::{
-    self, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, WarmStart,
+use ecodrive_solver::{
+    self as solver, EvalError, OcpProblem, Options, StageDerivs, StageDims, StageValues, WarmStart,
 };
 
 /// Double integrator `p' = p + h v`, `v' = v + h a` with `pad` inert states
