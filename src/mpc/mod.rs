@@ -620,14 +620,14 @@ impl Mpc {
                         .traj
                         .u
                         .iter()
-                        .map(|u| PlantInput {
-                            t_front_nm: u[0],
-                            t_rear_nm: u[1],
-                            brake_n: u[2],
+                        .map(|&[t_front_nm, t_rear_nm, brake_n]| PlantInput {
+                            t_front_nm,
+                            t_rear_nm,
+                            brake_n,
                         })
                         .collect(),
-                    positions_m: result.traj.x.iter().map(|s| s[0]).collect(),
-                    speeds_mps: result.traj.x.iter().map(|s| s[1]).collect(),
+                    positions_m: result.traj.x.iter().map(|&[d, _, _]| d).collect(),
+                    speeds_mps: result.traj.x.iter().map(|&[_, v, _]| v).collect(),
                     source: PlanSource::Mpc,
                 };
                 self.warm = Some(result.primal_dual.clone());
