@@ -5,7 +5,11 @@
 //! Per step k (explicit Euler, as the plant): `a_k = (v_{k+1} − v_k)/dt`,
 //! required net wheel force `F = m·a_k + F_g + F_r + F_a` at `v_k`, total
 //! motor torque `F/n` split by the chosen rule, electric power on the plant
-//! maps, battery current by the Rint model at the current SOC.
+//! maps, the battery power bounded by the pack's charge and discharge
+//! limits at the current SOC and pack temperature (regeneration beyond the
+//! charge limit goes to the friction brake; a demand beyond the discharge
+//! limit is unmet), battery current by the Rint model and the pack
+//! temperature by the lumped thermal model, as the plant.
 
 use crate::models::{Plant, Split};
 use serde::Serialize;
@@ -37,8 +41,20 @@ pub struct EnergyResult {
     pub kwh_regen: f64,
     /// Wheel braking energy ∫max(−F·v, 0) dt, kWh.
     pub kwh_braking: f64,
-    /// Steps whose demand exceeded the motors or brake (unmet force).
+    /// Steps whose demand exceeded the motors, the brake or the battery's
+    /// discharge limit (unmet force).
     pub unmet_steps: usize,
+    /// Steps whose regeneration the charge limit cut (the friction brake
+    /// took the rest).
+    pub charge_limited_steps: usize,
+    /// Joule heat in the pack ∫I²·R_b dt, kWh.
+    pub kwh_heat: f64,
+    /// Pack temperature at the start, °C.
+    pub temp_start_c: f64,
+    /// Pack temperature at the end, °C.
+    pub temp_end_c: f64,
+    /// Highest pack temperature, °C.
+    pub temp_max_c: f64,
 }
 
 /// One step of a trace evaluation.
@@ -58,6 +74,8 @@ pub struct TraceStep {
     pub p_bat_w: f64,
     /// SOC at the start of the step.
     pub soc: f64,
+    /// Pack temperature at the start of the step, °C.
+    pub temp_c: f64,
 }
 
 /// Evaluate a speed trace (evenly spaced at `dt_s`; grade 0 unless
@@ -71,6 +89,8 @@ pub fn evaluate_trace(
     rule: SplitRule,
 ) -> (EnergyResult, Vec<TraceStep>) {
     let mut soc = soc0;
+    let temp0 = plant.initial_temperature_c();
+    let (mut temp, mut temp_max, mut e_heat, mut charge_limited) = (temp0, temp0, 0.0, 0usize);
     let (mut e_net, mut e_drawn, mut e_regen, mut e_brake, mut dist) = (0.0, 0.0, 0.0, 0.0, 0.0);
     let mut unmet = 0usize;
     let mut steps = Vec::with_capacity(speed_mps.len());
@@ -84,12 +104,19 @@ pub fn evaluate_trace(
             SplitRule::Rule => dtr.rule_split(v, force),
             SplitRule::OptimalSplit => dtr.optimal_split(v, force),
         };
-        if split.unmet_n.abs() > 1e-6 {
+        let w = dtr.omega(v);
+        let mut p = dtr.traction_power_w(w, split.t_front_nm, split.t_rear_nm)
+            + plant.aux_power_w(temp);
+        let lo = plant.battery.charge_limit_w(soc, temp);
+        let hi = plant.battery.discharge_limit_w(soc, temp);
+        if p < lo {
+            p = lo;
+            charge_limited += 1;
+        }
+        if split.unmet_n.abs() > 1e-6 || p > hi {
             unmet += 1;
         }
-        let w = dtr.omega(v);
-        let p = dtr.traction_power_w(w, split.t_front_nm, split.t_rear_nm)
-            + plant.battery.params.aux_power_w;
+        p = p.min(hi);
         steps.push(TraceStep {
             t_s: k as f64 * dt_s,
             v_mps: v,
@@ -98,9 +125,13 @@ pub fn evaluate_trace(
             split,
             p_bat_w: p,
             soc,
+            temp_c: temp,
         });
-        let (soc_next, _) = plant.battery.step(soc, p, dt_s).unwrap_or((soc, 0.0));
-        soc = soc_next;
+        let bs = plant.battery_step(soc, temp, p, dt_s);
+        soc = bs.soc;
+        temp = bs.temp_c;
+        temp_max = temp_max.max(temp);
+        e_heat += bs.heat_w * dt_s;
         e_net += p * dt_s;
         e_drawn += p.max(0.0) * dt_s;
         e_regen += (-p).max(0.0) * dt_s;
@@ -126,6 +157,11 @@ pub fn evaluate_trace(
             kwh_regen: e_regen / j_per_kwh,
             kwh_braking: e_brake / j_per_kwh,
             unmet_steps: unmet,
+            charge_limited_steps: charge_limited,
+            kwh_heat: e_heat / j_per_kwh,
+            temp_start_c: temp0,
+            temp_end_c: temp,
+            temp_max_c: temp_max,
         },
         steps,
     )

@@ -176,6 +176,19 @@ pub struct BatteryParams {
     pub power_margin: f64,
     /// Auxiliary load P_aux, W. Default 0.
     pub aux_power_w: f64,
+    /// Which pack model: `cells` (default: series × parallel cells with
+    /// temperature-dependent tables, [`PackCells`]) or `rint` (the fixed
+    /// `resistance_ohm`, `capacity_ah` and `ocv_soc`/`ocv_v` table of
+    /// SPEC §9, independent of temperature).
+    pub model: BatteryModel,
+    /// Pack temperature at the start of a run, °C. Default: the ambient
+    /// temperature (a car soaked at `environment.ambient_temperature_c`,
+    /// 25 °C by default).
+    pub initial_temperature_c: Option<f64>,
+    /// The cells of the `cells` model.
+    pub cells: PackCells,
+    /// The lumped thermal model of the pack.
+    pub thermal: PackThermal,
 }
 
 impl Default for BatteryParams {
@@ -194,7 +207,152 @@ impl Default for BatteryParams {
             power_charge_max_w: 80_000.0,
             power_margin: 0.8,
             aux_power_w: 0.0,
+            model: BatteryModel::Cells,
+            initial_temperature_c: None,
+            cells: PackCells::default(),
+            thermal: PackThermal::default(),
         }
+    }
+}
+
+// ---- Battery temperature (issue #16): pack from cells, thermal model,
+// ---- environment. Validated by `VehicleConfig::validate_thermal`.
+
+/// The pack model of [`BatteryParams`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum BatteryModel {
+    /// Series × parallel cells with U_oc(SOC, T), R(SOC, T) and the cells'
+    /// current limits (`battery.cells`).
+    #[default]
+    Cells,
+    /// The fixed Rint pack of SPEC §9 (`battery.resistance_ohm`,
+    /// `battery.capacity_ah`, `battery.ocv_soc`/`ocv_v`).
+    Rint,
+}
+
+/// The pack's cells (`[battery.cells]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PackCells {
+    /// A built-in cell table (`LG_M50_ORegan2022`) or the path of an
+    /// `ecodrive-cell/1` TOML file (relative to the preset).
+    pub cell: String,
+    /// Cells in series, -. Default 96 (384 V at SOC 0.8... see MODELS.md).
+    pub series: u32,
+    /// Cells in parallel, -. Default 30 (150 A·h with 5 A·h cells).
+    pub parallel: u32,
+}
+
+impl Default for PackCells {
+    fn default() -> Self {
+        Self {
+            cell: crate::models::cell::DEFAULT_CELL.into(),
+            series: 96,
+            parallel: 30,
+        }
+    }
+}
+
+/// Lumped thermal model of the pack (`[battery.thermal]`):
+/// `C·dT/dt = I²·R_b + Q_heater − Q_cooler − G·(T − T_ambient)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PackThermal {
+    /// Heat capacity C of the pack, J/K. Default: the cell table's
+    /// heat capacity × number of cells.
+    pub heat_capacity_j_per_k: Option<f64>,
+    /// Conductance G between the pack and the ambient, W/K. Default 30.
+    pub conductance_w_per_k: f64,
+    /// Heater power (electric = heat), W; 0 = no heater. Default 0.
+    pub heater_power_w: f64,
+    /// The heater runs while the pack is below this, °C. Default 10.
+    pub heater_on_below_c: f64,
+    /// Heat the cooler removes, W; 0 = no cooler. Default 0.
+    pub cooler_power_w: f64,
+    /// The cooler runs while the pack is above this, °C. Default 35.
+    pub cooler_on_above_c: f64,
+    /// Cooler coefficient of performance (heat removed / electric power), -.
+    /// Default 2.5.
+    pub cooler_cop: f64,
+}
+
+impl Default for PackThermal {
+    fn default() -> Self {
+        Self {
+            heat_capacity_j_per_k: None,
+            conductance_w_per_k: 30.0,
+            heater_power_w: 0.0,
+            heater_on_below_c: 10.0,
+            cooler_power_w: 0.0,
+            cooler_on_above_c: 35.0,
+            cooler_cop: 2.5,
+        }
+    }
+}
+
+/// The surroundings of the car (`[environment]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EnvironmentParams {
+    /// Ambient air temperature, °C. Default 25.
+    pub ambient_temperature_c: f64,
+    /// Cabin heating / air conditioning as an auxiliary load.
+    pub cabin: CabinHvac,
+}
+
+impl Default for EnvironmentParams {
+    fn default() -> Self {
+        Self {
+            ambient_temperature_c: 25.0,
+            cabin: CabinHvac::default(),
+        }
+    }
+}
+
+/// Steady-state cabin HVAC load (`[environment.cabin]`): heat flow
+/// `UA·(T_low − T_amb)` below the comfort band, `UA·(T_amb − T_high)` above
+/// it, electric power = heat flow / COP (see docs/MODELS.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CabinHvac {
+    /// Count the cabin HVAC load. Default false.
+    pub enabled: bool,
+    /// Lower edge of the comfort band (heating below), °C. Default 18.
+    pub heat_below_c: f64,
+    /// Upper edge of the comfort band (cooling above), °C. Default 24.
+    pub cool_above_c: f64,
+    /// Cabin conductance to the outside (shell and ventilation), W/K.
+    /// Default 100.
+    pub conductance_w_per_k: f64,
+    /// Heater coefficient of performance, -. Default 1 (resistive PTC).
+    pub heating_cop: f64,
+    /// Air-conditioning coefficient of performance, -. Default 2.5.
+    pub cooling_cop: f64,
+}
+
+impl Default for CabinHvac {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            heat_below_c: 18.0,
+            cool_above_c: 24.0,
+            conductance_w_per_k: 100.0,
+            heating_cop: 1.0,
+            cooling_cop: 2.5,
+        }
+    }
+}
+
+impl CabinHvac {
+    /// Electric power of the cabin HVAC at ambient `t_amb_c`, W (0 when off).
+    pub fn power_w(&self, t_amb_c: f64) -> f64 {
+        if !self.enabled {
+            return 0.0;
+        }
+        let heat = self.conductance_w_per_k * (self.heat_below_c - t_amb_c).max(0.0);
+        let cool = self.conductance_w_per_k * (t_amb_c - self.cool_above_c).max(0.0);
+        heat / self.heating_cop + cool / self.cooling_cop
     }
 }
 
@@ -358,6 +516,8 @@ pub struct VehicleConfig {
     pub controller: ControllerSettings,
     /// Simulation protocol.
     pub simulation: SimulationSettings,
+    /// Ambient temperature and cabin HVAC.
+    pub environment: EnvironmentParams,
     /// Directory that relative map paths are resolved against (not
     /// serialized; set by [`VehicleConfig::from_file`]).
     #[serde(skip)]
@@ -375,6 +535,7 @@ impl Default for VehicleConfig {
             surrogate: SurrogateSettings::default(),
             controller: ControllerSettings::default(),
             simulation: SimulationSettings::default(),
+            environment: EnvironmentParams::default(),
             base_dir: None,
         }
     }
@@ -392,8 +553,13 @@ impl VehicleConfig {
             path: path.to_path_buf(),
             source,
         })?;
-        let mut cfg = Self::from_toml_str(&text, path)?;
+        let mut cfg: Self = toml::from_str(&text).map_err(|e| ConfigError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        // Relative map and cell paths are checked relative to the preset.
         cfg.base_dir = path.parent().map(Path::to_path_buf);
+        cfg.validate(path)?;
         Ok(cfg)
     }
 
@@ -589,6 +755,179 @@ impl VehicleConfig {
                     u,
                     "non-decreasing voltages",
                 ));
+            }
+        }
+        self.validate_thermal(path)
+    }
+
+    /// Check the battery-temperature fields (issue #16): cells, thermal
+    /// model, environment; the error names the field and its range.
+    pub fn validate_thermal(&self, path: &Path) -> Result<(), ConfigError> {
+        let bad = |field: &str, value: String, expected: &str| ConfigError::Invalid {
+            path: path.to_path_buf(),
+            field: field.into(),
+            value,
+            expected: expected.into(),
+        };
+        let range = |field: &str, v: f64, lo: f64, hi: f64, what: &str| {
+            if v.is_finite() && (lo..=hi).contains(&v) {
+                Ok(())
+            } else {
+                Err(bad(field, format!("{v}"), &format!("{what} in [{lo}, {hi}]")))
+            }
+        };
+        let e = &self.environment;
+        range(
+            "environment.ambient_temperature_c",
+            e.ambient_temperature_c,
+            -40.0,
+            60.0,
+            "a temperature (°C)",
+        )?;
+        let b = &self.battery;
+        if let Some(t) = b.initial_temperature_c {
+            range(
+                "battery.initial_temperature_c",
+                t,
+                -40.0,
+                60.0,
+                "a temperature (°C)",
+            )?;
+        }
+        let th = &b.thermal;
+        if let Some(c) = th.heat_capacity_j_per_k {
+            range(
+                "battery.thermal.heat_capacity_j_per_k",
+                c,
+                1e3,
+                1e8,
+                "a heat capacity (J/K)",
+            )?;
+        }
+        range(
+            "battery.thermal.conductance_w_per_k",
+            th.conductance_w_per_k,
+            0.0,
+            1e5,
+            "a conductance (W/K)",
+        )?;
+        range(
+            "battery.thermal.heater_power_w",
+            th.heater_power_w,
+            0.0,
+            1e5,
+            "a power (W)",
+        )?;
+        range(
+            "battery.thermal.cooler_power_w",
+            th.cooler_power_w,
+            0.0,
+            1e5,
+            "a power (W)",
+        )?;
+        range(
+            "battery.thermal.heater_on_below_c",
+            th.heater_on_below_c,
+            -40.0,
+            60.0,
+            "a temperature (°C)",
+        )?;
+        range(
+            "battery.thermal.cooler_on_above_c",
+            th.cooler_on_above_c,
+            -40.0,
+            80.0,
+            "a temperature (°C)",
+        )?;
+        range(
+            "battery.thermal.cooler_cop",
+            th.cooler_cop,
+            0.1,
+            10.0,
+            "a coefficient of performance",
+        )?;
+        let h = &e.cabin;
+        range(
+            "environment.cabin.heat_below_c",
+            h.heat_below_c,
+            -40.0,
+            40.0,
+            "a temperature (°C)",
+        )?;
+        range(
+            "environment.cabin.cool_above_c",
+            h.cool_above_c,
+            h.heat_below_c,
+            60.0,
+            "a temperature (°C) ≥ environment.cabin.heat_below_c",
+        )?;
+        range(
+            "environment.cabin.conductance_w_per_k",
+            h.conductance_w_per_k,
+            0.0,
+            1e4,
+            "a conductance (W/K)",
+        )?;
+        range(
+            "environment.cabin.heating_cop",
+            h.heating_cop,
+            0.1,
+            10.0,
+            "a coefficient of performance",
+        )?;
+        range(
+            "environment.cabin.cooling_cop",
+            h.cooling_cop,
+            0.1,
+            10.0,
+            "a coefficient of performance",
+        )?;
+        if b.model == BatteryModel::Cells {
+            let c = &b.cells;
+            for (field, n) in [
+                ("battery.cells.series", c.series),
+                ("battery.cells.parallel", c.parallel),
+            ] {
+                if !(1..=1000).contains(&n) {
+                    return Err(bad(field, n.to_string(), "a cell count in [1, 1000]"));
+                }
+            }
+            // The fixed-pack fields belong to the `rint` model: a preset
+            // that changes them with the `cells` model would be ignored.
+            let d = BatteryParams::default();
+            for (field, differs) in [
+                ("battery.capacity_ah", b.capacity_ah != d.capacity_ah),
+                ("battery.resistance_ohm", b.resistance_ohm != d.resistance_ohm),
+                ("battery.ocv_soc", b.ocv_soc != d.ocv_soc),
+                ("battery.ocv_v", b.ocv_v != d.ocv_v),
+            ] {
+                if differs {
+                    return Err(bad(
+                        field,
+                        "(set)".into(),
+                        "left out with battery.model = \"cells\" (the pack comes from \
+                         battery.cells); set battery.model = \"rint\" to use a fixed pack",
+                    ));
+                }
+            }
+            let cell = crate::models::cell::CellTable::load(&c.cell, self.base_dir.as_deref())
+                .map_err(|e| bad("battery.cells.cell", format!("\"{}\"", c.cell), &e.to_string()))?;
+            let (lo, hi) = cell.temperature_range_c();
+            range(
+                "environment.ambient_temperature_c",
+                e.ambient_temperature_c,
+                lo,
+                hi,
+                "a temperature (°C) within the cell table's range",
+            )?;
+            if let Some(t) = b.initial_temperature_c {
+                range(
+                    "battery.initial_temperature_c",
+                    t,
+                    lo,
+                    hi,
+                    "a temperature (°C) within the cell table's range",
+                )?;
             }
         }
         Ok(())

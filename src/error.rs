@@ -21,6 +21,9 @@ pub enum Error {
     /// A physical model was used outside its domain.
     #[error(transparent)]
     Model(#[from] ModelError),
+    /// Invalid or unreadable cell table.
+    #[error(transparent)]
+    Cell(#[from] crate::models::cell::CellError),
     /// Invalid or unreadable drive cycle / speed trace.
     #[error(transparent)]
     Cycle(#[from] crate::cycles::CycleError),

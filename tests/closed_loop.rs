@@ -101,6 +101,7 @@ fn window_case(d_to_line: f64, v0: f64, green_left: f64, red_len: f64) -> (Strin
         *d += 10_000.0; // the lead is far away
     }
     let x = Measured {
+        temp_c: 25.0,
         d_m: 500.0,
         v_mps: v0,
         soc: 0.8,

@@ -149,6 +149,7 @@ fn noise_study(
             .collect::<Vec<NoiseConfig>>(),
         seeds: args.noise_seeds,
         master_seed: args.noise_master_seed,
+        ambient_temperature_c: Vec::new(),
     };
     grid.validate()?;
     let specs = grid.runs();

@@ -54,6 +54,10 @@ pub struct SweepArgs {
     /// Phase-shift windows P_s, s, comma separated.
     #[arg(long, value_delimiter = ',', default_value = "0")]
     pub phase: Vec<f64>,
+    /// Ambient temperatures, °C, comma separated (a grid dimension; default:
+    /// the preset's `environment.ambient_temperature_c` only).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub ambient_temperature_c: Vec<f64>,
     /// Seeds per (scenario, noise configuration).
     #[arg(long, default_value_t = 4)]
     pub seeds: usize,
@@ -120,6 +124,7 @@ fn grid_of(args: &SweepArgs) -> anyhow::Result<Grid> {
         noise,
         seeds: args.seeds,
         master_seed: args.master_seed,
+        ambient_temperature_c: args.ambient_temperature_c.clone(),
     };
     g.validate().context("grid from the command-line flags")?;
     Ok(g)
@@ -131,6 +136,8 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
         return run_merge(m);
     }
     let grid = grid_of(&args)?;
+    grid.validate_for(cfg)
+        .context("the grid's ambient temperatures for this preset")?;
     let shard = match &args.shard {
         Some(s) => Shard::parse(s)?,
         None => Shard::ALL,

@@ -2,13 +2,14 @@
 //! drivetrain with its torque-split rules, and the plant step.
 
 pub mod battery;
+pub mod cell;
 pub mod drivetrain;
 pub mod plant;
 pub mod vehicle;
 
 pub use battery::Battery;
 pub use drivetrain::{Drivetrain, Split};
-pub use plant::{Plant, PlantInput, PlantState, PlantStep};
+pub use plant::{BatteryStep, Plant, PlantInput, PlantState, PlantStep};
 pub use vehicle::Vehicle;
 
 /// A physical model was used outside its domain.

@@ -3,13 +3,15 @@
 //!
 //! Explicit Euler, as the controller's model: `d ← d + dt·v`,
 //! `v ← max(0, v + dt·a)` (brakes hold a car at rest),
-//! `SOC ← SOC − dt·I/C_bat`. Inputs outside their limits are clamped and
+//! `SOC ← SOC − dt·I/C_bat`, pack temperature
+//! `T ← T + dt·(I²·R_b + Q_thermostat − G·(T − T_amb))/C` (all at the
+//! step's start). Inputs outside their limits are clamped and
 //! the clamping is reported in [`PlantStep`], never silent.
 
 use super::{Battery, Drivetrain, Vehicle};
 
 /// The car's state.
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct PlantState {
     /// Time, s.
     pub t_s: f64,
@@ -19,6 +21,39 @@ pub struct PlantState {
     pub v_mps: f64,
     /// State of charge, fraction.
     pub soc: f64,
+    /// Pack temperature, °C.
+    pub temp_c: f64,
+}
+
+/// Reference temperature of the plant state's default, °C.
+pub const REFERENCE_TEMPERATURE_C: f64 = 25.0;
+
+impl Default for PlantState {
+    /// At rest at the origin, SOC 0, pack at [`REFERENCE_TEMPERATURE_C`].
+    fn default() -> Self {
+        Self {
+            t_s: 0.0,
+            d_m: 0.0,
+            v_mps: 0.0,
+            soc: 0.0,
+            temp_c: REFERENCE_TEMPERATURE_C,
+        }
+    }
+}
+
+/// One step of the battery's electrical and thermal state.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct BatteryStep {
+    /// SOC at the end of the step.
+    pub soc: f64,
+    /// Pack temperature at the end of the step, °C.
+    pub temp_c: f64,
+    /// Current, A (positive discharges).
+    pub i_a: f64,
+    /// Open-circuit voltage at the step's start, V.
+    pub u_oc_v: f64,
+    /// Joule heat I²·R_b, W.
+    pub heat_w: f64,
 }
 
 /// The inputs applied over one step.
@@ -51,6 +86,13 @@ pub struct PlantStep {
     pub p_bat_w: f64,
     /// Battery current, A.
     pub i_bat_a: f64,
+    /// Open-circuit voltage at the step's start, V (chemical power U_oc·I).
+    pub u_oc_v: f64,
+    /// Joule heat I²·R_b in the pack, W.
+    pub heat_w: f64,
+    /// Auxiliary load included in `p_bat_w` (constant, cabin HVAC, pack
+    /// heater/cooler), W.
+    pub aux_w: f64,
     /// An input was outside its envelope or limit and was clamped.
     pub clamped: bool,
     /// The battery power limit bound the step (power was reduced).
@@ -68,6 +110,47 @@ pub struct Plant {
     pub drivetrain: Drivetrain,
     /// Battery pack.
     pub battery: Battery,
+    /// Ambient temperature and cabin HVAC.
+    pub environment: crate::config::EnvironmentParams,
+}
+
+impl Plant {
+    /// Ambient temperature, °C.
+    pub fn ambient_c(&self) -> f64 {
+        self.environment.ambient_temperature_c
+    }
+
+    /// Pack temperature at the start of a run, °C.
+    pub fn initial_temperature_c(&self) -> f64 {
+        self.battery.initial_temperature_c(self.ambient_c())
+    }
+
+    /// Auxiliary load at pack temperature `temp_c`: the constant
+    /// `battery.aux_power_w`, the cabin HVAC at the ambient and the pack's
+    /// heater/cooler, W.
+    pub fn aux_power_w(&self, temp_c: f64) -> f64 {
+        self.battery.params.aux_power_w
+            + self.environment.cabin.power_w(self.ambient_c())
+            + self.battery.thermal_aux_w(temp_c)
+    }
+
+    /// Draw `p_bat_w` (within the limits) for `dt_s` from (`soc`, `temp_c`).
+    /// Outside the Rint domain the state is held and the current is 0 (the
+    /// limits keep callers inside it).
+    pub fn battery_step(&self, soc: f64, temp_c: f64, p_bat_w: f64, dt_s: f64) -> BatteryStep {
+        let b = &self.battery;
+        let (soc_next, i) = b
+            .step(soc, temp_c, p_bat_w, dt_s)
+            .unwrap_or((soc, 0.0));
+        let heat = b.joule_heat_w(i, soc, temp_c);
+        BatteryStep {
+            soc: soc_next,
+            temp_c: b.temperature_next(temp_c, heat, self.ambient_c(), dt_s),
+            i_a: i,
+            u_oc_v: b.ocv_v(soc, temp_c),
+            heat_w: heat,
+        }
+    }
 }
 
 impl Plant {
@@ -89,12 +172,12 @@ impl Plant {
         };
         let mut clamped = applied != *input;
         let off_map = omega > dt.front.speed_max() || omega > dt.rear.speed_max();
-        let aux = self.battery.params.aux_power_w;
+        let aux = self.aux_power_w(state.temp_c);
         let mut p_front = dt.front.power_w(omega, applied.t_front_nm);
         let mut p_rear = dt.rear.power_w(omega, applied.t_rear_nm);
         let (lo, hi) = (
-            self.battery.charge_limit_w(),
-            self.battery.discharge_limit_w(state.soc),
+            self.battery.charge_limit_w(state.soc, state.temp_c),
+            self.battery.discharge_limit_w(state.soc, state.temp_c),
         );
         let mut power_limited = false;
         let p_total = p_front + p_rear + aux;
@@ -130,10 +213,7 @@ impl Plant {
         }
         let p_bat = p_front + p_rear + aux;
         // Within the limits the Rint square root is always defined.
-        let (soc_next, i_bat) = self
-            .battery
-            .step(state.soc, p_bat, dt_s)
-            .unwrap_or((state.soc, 0.0));
+        let bs = self.battery_step(state.soc, state.temp_c, p_bat, dt_s);
         let a = self.vehicle.acceleration(
             applied.t_front_nm,
             applied.t_rear_nm,
@@ -145,7 +225,8 @@ impl Plant {
             t_s: state.t_s + dt_s,
             d_m: state.d_m + dt_s * state.v_mps,
             v_mps: (state.v_mps + dt_s * a).max(0.0),
-            soc: soc_next,
+            soc: bs.soc,
+            temp_c: bs.temp_c,
         };
         PlantStep {
             next,
@@ -155,7 +236,10 @@ impl Plant {
             p_front_w: p_front,
             p_rear_w: p_rear,
             p_bat_w: p_bat,
-            i_bat_a: i_bat,
+            i_bat_a: bs.i_a,
+            u_oc_v: bs.u_oc_v,
+            heat_w: bs.heat_w,
+            aux_w: aux,
             clamped,
             power_limited,
             off_map,
@@ -185,7 +269,8 @@ impl Plant {
                 ratio_per_m: cfg.vehicle.ratio_per_m,
                 brake_max_n: cfg.vehicle.brake_force_max_n,
             },
-            battery: Battery::new(cfg.battery.clone()),
+            battery: Battery::new(cfg.battery.clone(), cfg.base_dir.as_deref())?,
+            environment: cfg.environment.clone(),
         })
     }
 }

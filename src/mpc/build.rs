@@ -21,6 +21,9 @@ pub struct Measured {
     pub v_mps: f64,
     /// State of charge, fraction.
     pub soc: f64,
+    /// Pack temperature, °C (the BMS's U_oc, R_b and charge limit are
+    /// taken at it).
+    pub temp_c: f64,
     /// Front torque applied now, N·m.
     pub t_front_nm: f64,
     /// Rear torque applied now, N·m.
@@ -161,12 +164,12 @@ pub fn build_instance(
             v_eps: veh.v_eps_mps,
         },
         battery: Battery {
-            u_oc: bat.ocv_v(x.soc),
-            r_b: bat.resistance_ohm(x.soc),
+            u_oc: bat.ocv_v(x.soc, x.temp_c),
+            r_b: bat.resistance_ohm(x.soc, x.temp_c),
             capacity_as: bat.capacity_as(),
-            p_aux: bat.params.aux_power_w,
-            p_min: bat.charge_limit_w(),
-            p_max: bat.discharge_limit_w(x.soc),
+            p_aux: plant.aux_power_w(x.temp_c),
+            p_min: bat.charge_limit_w(x.soc, x.temp_c),
+            p_max: bat.discharge_limit_w(x.soc, x.temp_c),
         },
         motors: Motors {
             front: motor(&sur.front, &plant.drivetrain.front),

@@ -100,6 +100,25 @@ pub struct Summary {
     /// Signals whose recorded timeline the run outlived (extended by
     /// repeating the last cycle; see `Signal::extend_periodically`).
     pub signals_extrapolated: usize,
+    /// Ambient temperature, °C.
+    pub ambient_temperature_c: f64,
+    /// Ego pack temperature at the start, °C.
+    pub pack_temp_start_c: f64,
+    /// Ego pack temperature at the end of the lead's trip, °C.
+    pub pack_temp_end_c: f64,
+    /// Highest ego pack temperature of the run, °C.
+    pub pack_temp_max_c: f64,
+    /// Ego pack temperature rise over the lead's trip, K.
+    pub pack_temp_rise_k: f64,
+    /// Lead pack temperature rise over its trip, K.
+    pub lead_pack_temp_rise_k: f64,
+    /// Joule heat in the ego pack over the lead's trip, Wh.
+    pub ego_heat_wh: f64,
+    /// Share of the ego's wheel braking energy returned to the battery
+    /// over the lead's trip, %.
+    pub ego_regen_pct: f64,
+    /// The same for the lead (1:1 rule), %.
+    pub lead_regen_pct: f64,
 }
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
@@ -219,6 +238,22 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
             n_jerk += 1;
         }
     }
+    // Pack temperature, heat and regeneration over the lead's trip.
+    let trip_steps = &steps[..=k_end.min(steps.len().saturating_sub(1))];
+    let temp0 = steps.first().map_or(plant.initial_temperature_c(), |s| s.ego_temp_c);
+    let temp_end = steps.get(k_end + 1).map_or_else(
+        || steps.last().map_or(temp0, |s| s.ego_temp_c),
+        |s| s.ego_temp_c,
+    );
+    let temp_max = steps.iter().map(|s| s.ego_temp_c).fold(temp0, f64::max);
+    let (mut ego_heat, mut ego_regen, mut ego_brake) = (0.0, 0.0, 0.0);
+    for s in trip_steps {
+        ego_heat += s.heat_w * dt;
+        ego_regen += (-s.p_bat_w).max(0.0) * dt;
+        let f = plant.vehicle.params.mass_kg * s.ego_a_mps2
+            + plant.vehicle.road_load_n(s.ego_v_mps, sc.grade_at(s.ego_d_m));
+        ego_brake += (-f * s.ego_v_mps).max(0.0) * dt;
+    }
     let red = res.crossings.iter().filter(|c| is_red(&c.state)).count();
     let yellow = res.crossings.iter().filter(|c| c.state == "yellow").count();
     let mut times: Vec<f64> = res.updates.iter().map(|u| u.solve_time_s).collect();
@@ -290,5 +325,18 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         updates_skipped_safety: res.updates_skipped_safety,
         clamped_steps: res.clamped_steps,
         signals_extrapolated: res.extrapolated_signals.len(),
+        ambient_temperature_c: plant.ambient_c(),
+        pack_temp_start_c: temp0,
+        pack_temp_end_c: temp_end,
+        pack_temp_max_c: temp_max,
+        pack_temp_rise_k: temp_end - temp0,
+        lead_pack_temp_rise_k: lead_e.temp_end_c - lead_e.temp_start_c,
+        ego_heat_wh: ego_heat / 3600.0,
+        ego_regen_pct: if ego_brake > 0.0 {
+            100.0 * ego_regen / ego_brake
+        } else {
+            0.0
+        },
+        lead_regen_pct: 100.0 * lead_e.regen_share,
     }
 }

@@ -106,6 +106,8 @@ pub struct StepRecord {
     pub ego_a_mps2: f64,
     /// Ego SOC at the start of the step.
     pub ego_soc: f64,
+    /// Ego pack temperature at the start of the step, °C.
+    pub ego_temp_c: f64,
     /// Applied front torque, N·m.
     pub t_front_nm: f64,
     /// Applied rear torque, N·m.
@@ -122,6 +124,12 @@ pub struct StepRecord {
     pub p_rear_w: f64,
     /// Battery power, W.
     pub p_bat_w: f64,
+    /// Battery current, A.
+    pub i_bat_a: f64,
+    /// Open-circuit voltage, V.
+    pub u_oc_v: f64,
+    /// Joule heat in the pack, W.
+    pub heat_w: f64,
     /// Lead front-bumper position, m.
     pub lead_d_m: f64,
     /// Lead rear-bumper position, m.
@@ -224,6 +232,7 @@ pub fn run(
         d_m: lead0.d - sc.lead_length_m - cfg.simulation.initial_gap_m,
         v_mps: lead0.v,
         soc: cfg.simulation.soc0,
+        temp_c: plant.initial_temperature_c(),
     };
     let mut mpc = Mpc::new(cfg, plant, sur, opts.mpc.clone());
     let init = cruise_input(plant, x.v_mps, sc.grade_at(x.d_m));
@@ -271,6 +280,7 @@ pub fn run(
             d_m: x.d_m,
             v_mps: x.v_mps,
             soc: x.soc,
+            temp_c: x.temp_c,
             t_front_nm: tf_fb,
             t_rear_nm: tr_fb,
         };
@@ -397,6 +407,7 @@ pub fn run(
             ego_v_mps: x.v_mps,
             ego_a_mps2: (r.next.v_mps - x.v_mps) / dt,
             ego_soc: x.soc,
+            ego_temp_c: x.temp_c,
             t_front_nm: r.applied.t_front_nm,
             t_rear_nm: r.applied.t_rear_nm,
             t_front_plan_nm: u_plan.t_front_nm,
@@ -405,6 +416,9 @@ pub fn run(
             p_front_w: r.p_front_w,
             p_rear_w: r.p_rear_w,
             p_bat_w: r.p_bat_w,
+            i_bat_a: r.i_bat_a,
+            u_oc_v: r.u_oc_v,
+            heat_w: r.heat_w,
             lead_d_m: lead.d,
             lead_rear_m: lead_rear,
             lead_v_mps: lead.v,

@@ -117,7 +117,8 @@ fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> SweepError + '_ {
     }
 }
 
-/// A sweep grid: scenarios × noise configurations × seeds.
+/// A sweep grid: scenarios × ambient temperatures × noise configurations ×
+/// seeds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Grid {
@@ -130,6 +131,13 @@ pub struct Grid {
     /// Master seed.
     #[serde(default)]
     pub master_seed: u64,
+    /// Ambient temperatures, °C (empty: the preset's
+    /// `environment.ambient_temperature_c` only). A run at ambient T starts
+    /// with the pack soaked at T unless the preset sets
+    /// `battery.initial_temperature_c`. The seeds do not depend on T, so
+    /// every temperature sees the same prediction noise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ambient_temperature_c: Vec<f64>,
 }
 
 impl Grid {
@@ -177,7 +185,43 @@ impl Grid {
                 return bad("noise", &format!("`{}` is listed twice", n.label()));
             }
         }
+        for (i, &t) in self.ambient_temperature_c.iter().enumerate() {
+            if !(t.is_finite() && (-40.0..=60.0).contains(&t)) {
+                return bad(
+                    &format!("ambient_temperature_c[{i}]"),
+                    &format!("{t} is not a temperature in [-40, 60] °C"),
+                );
+            }
+            if self.ambient_temperature_c[..i].contains(&t) {
+                return bad("ambient_temperature_c", &format!("{t} is listed twice"));
+            }
+        }
         Ok(())
+    }
+
+    /// Check the grid against a preset: every ambient temperature must be
+    /// one the preset's pack model accepts (within its cell table).
+    pub fn validate_for(&self, cfg: &VehicleConfig) -> Result<(), SweepError> {
+        self.validate()?;
+        for (i, &t) in self.ambient_temperature_c.iter().enumerate() {
+            let mut c = cfg.clone();
+            c.environment.ambient_temperature_c = t;
+            if let Err(e) = c.validate_thermal(Path::new("<preset>")) {
+                return Err(SweepError::Grid {
+                    field: format!("ambient_temperature_c[{i}]"),
+                    message: e.to_string(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn ambients(&self) -> Vec<Option<f64>> {
+        if self.ambient_temperature_c.is_empty() {
+            vec![None]
+        } else {
+            self.ambient_temperature_c.iter().map(|&t| Some(t)).collect()
+        }
     }
 
     /// Total number of runs (the ideal configuration runs once per
@@ -188,7 +232,9 @@ impl Grid {
             .iter()
             .filter(|n| **n == NoiseConfig::IDEAL)
             .count();
-        self.scenarios.len() * ((self.noise.len() - ideal) * self.seeds + ideal)
+        self.scenarios.len()
+            * self.ambient_temperature_c.len().max(1)
+            * ((self.noise.len() - ideal) * self.seeds + ideal)
     }
 
     /// Whether the grid has no run.
@@ -196,11 +242,12 @@ impl Grid {
         self.len() == 0
     }
 
-    /// All runs, numbered 0.. in scenario, noise, seed order (the ideal
-    /// configuration with seed index 0 only).
+    /// All runs, numbered 0.. in scenario, ambient temperature, noise, seed
+    /// order (the ideal configuration with seed index 0 only).
     pub fn runs(&self) -> Vec<RunSpec> {
         let mut out = Vec::with_capacity(self.len());
         for sc in &self.scenarios {
+            for ambient in self.ambients() {
             for noise in &self.noise {
                 let seeds = if *noise == NoiseConfig::IDEAL {
                     1
@@ -214,8 +261,10 @@ impl Grid {
                         noise: *noise,
                         seed_index,
                         seed: run_seed(self.master_seed, sc, noise, seed_index),
+                        ambient_temperature_c: ambient,
                     });
                 }
+            }
             }
         }
         out
@@ -274,6 +323,22 @@ pub struct RunSpec {
     pub seed_index: usize,
     /// The run's seed ([`run_seed`]).
     pub seed: u64,
+    /// Ambient temperature of the run, °C (`None`: the preset's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ambient_temperature_c: Option<f64>,
+}
+
+impl RunSpec {
+    /// The preset and plant of this run: `cfg` and `plant` at the run's
+    /// ambient temperature (unchanged when it has none).
+    pub fn car(&self, cfg: &VehicleConfig, plant: &Plant) -> (VehicleConfig, Plant) {
+        let (mut c, mut p) = (cfg.clone(), plant.clone());
+        if let Some(t) = self.ambient_temperature_c {
+            c.environment.ambient_temperature_c = t;
+            p.environment.ambient_temperature_c = t;
+        }
+        (c, p)
+    }
 }
 
 /// Options of a sweep.
@@ -348,6 +413,8 @@ pub fn run_specs(
         .filter_map(|spec| {
             let sc = scenarios.get(&spec.scenario)?;
             let t0 = Instant::now();
+            let (cfg, plant) = spec.car(cfg, plant);
+            let (cfg, plant) = (&cfg, &plant);
             let o = opts.run_options(cfg, spec);
             let result = run(cfg, plant, sur, sc, &o);
             let summary = summarize(cfg, plant, sc, &result);
@@ -907,12 +974,22 @@ impl Table {
             .unwrap_or_default()
     }
 
-    /// Per (scenario, noise) statistics, groups in first-seen order.
+    /// Per (scenario, ambient temperature, noise) statistics, groups in
+    /// first-seen order.
     pub fn group_stats(&self) -> Vec<GroupStats> {
         let mut keys: Vec<(String, String)> = Vec::new();
         let mut members: Vec<Vec<usize>> = Vec::new();
+        let temps: Vec<String> = (0..self.rows.len())
+            .map(|i| self.text(i, "ambient_temperature_c"))
+            .collect();
+        let several_temps = temps.iter().any(|t| *t != temps[0]);
         for i in 0..self.rows.len() {
-            let k = (self.text(i, "scenario"), self.text(i, "noise"));
+            let scenario = if several_temps {
+                format!("{} @ {} °C", self.text(i, "scenario"), temps[i])
+            } else {
+                self.text(i, "scenario")
+            };
+            let k = (scenario, self.text(i, "noise"));
             match keys.iter().position(|x| *x == k) {
                 Some(j) => members[j].push(i),
                 None => {
