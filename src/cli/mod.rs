@@ -8,6 +8,7 @@ mod reproduce;
 mod run;
 pub mod scenario;
 mod sweep;
+mod thermal;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -45,6 +46,8 @@ pub enum Command {
     Reproduce(reproduce::ReproduceArgs),
     /// Monte Carlo sweep over scenarios × prediction-noise configurations × seeds (shardable); `sweep merge` combines shards.
     Sweep(sweep::SweepArgs),
+    /// Battery temperature study: the reference analogs and the EPA cycles at −10, 0, 25, 40 °C ambient.
+    Thermal(thermal::ThermalArgs),
 }
 
 /// Run a parsed command line.
@@ -60,6 +63,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Run(a) => run::run_cmd(&cfg(&a.preset)?, a),
         Command::Reproduce(a) => reproduce::run(&cfg(&a.preset)?, a),
         Command::Sweep(a) => sweep::run(&cfg(&a.preset)?, a),
+        Command::Thermal(a) => thermal::run(&cfg(&a.preset)?, a),
     }
 }
 

@@ -8,6 +8,7 @@
 pub mod motor_maps;
 pub mod reproduce;
 pub mod run_plots;
+pub mod thermal;
 
 use std::sync::Once;
 

@@ -119,6 +119,9 @@ pub struct Summary {
     pub ego_regen_pct: f64,
     /// The same for the lead (1:1 rule), %.
     pub lead_regen_pct: f64,
+    /// Ego's mean deceleration while braking (a < −0.1 m/s²) over the
+    /// lead's trip, m/s² (positive).
+    pub ego_mean_braking_mps2: f64,
 }
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
@@ -247,7 +250,12 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
     );
     let temp_max = steps.iter().map(|s| s.ego_temp_c).fold(temp0, f64::max);
     let (mut ego_heat, mut ego_regen, mut ego_brake) = (0.0, 0.0, 0.0);
+    let (mut decel_sum, mut decel_n) = (0.0, 0usize);
     for s in trip_steps {
+        if s.ego_a_mps2 < -0.1 {
+            decel_sum -= s.ego_a_mps2;
+            decel_n += 1;
+        }
         ego_heat += s.heat_w * dt;
         ego_regen += (-s.p_bat_w).max(0.0) * dt;
         let f = plant.vehicle.params.mass_kg * s.ego_a_mps2
@@ -338,5 +346,10 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
             0.0
         },
         lead_regen_pct: 100.0 * lead_e.regen_share,
+        ego_mean_braking_mps2: if decel_n > 0 {
+            decel_sum / decel_n as f64
+        } else {
+            0.0
+        },
     }
 }

@@ -15,6 +15,7 @@ use crate::sim::{run, SimOptions, SimResult};
 use rayon::prelude::*;
 
 pub mod sweep;
+pub mod thermal;
 
 /// The reference's results (SPEC §10): vehicle, R_SOC %, R_m %, average
 /// solve time s, period s.
