@@ -49,6 +49,9 @@ pub struct EnergyResult {
     pub charge_limited_steps: usize,
     /// Joule heat in the pack ∫I²·R_b dt, kWh.
     pub kwh_heat: f64,
+    /// Energy taken from the cells' store per distance (terminal energy +
+    /// Joule heat, ∫U_oc·I dt), Wh/km.
+    pub chemical_wh_per_km: f64,
     /// Pack temperature at the start, °C.
     pub temp_start_c: f64,
     /// Pack temperature at the end, °C.
@@ -105,8 +108,8 @@ pub fn evaluate_trace(
             SplitRule::OptimalSplit => dtr.optimal_split(v, force),
         };
         let w = dtr.omega(v);
-        let mut p = dtr.traction_power_w(w, split.t_front_nm, split.t_rear_nm)
-            + plant.aux_power_w(temp);
+        let mut p =
+            dtr.traction_power_w(w, split.t_front_nm, split.t_rear_nm) + plant.aux_power_w(temp);
         let lo = plant.battery.charge_limit_w(soc, temp);
         let hi = plant.battery.discharge_limit_w(soc, temp);
         if p < lo {
@@ -159,6 +162,11 @@ pub fn evaluate_trace(
             unmet_steps: unmet,
             charge_limited_steps: charge_limited,
             kwh_heat: e_heat / j_per_kwh,
+            chemical_wh_per_km: if dist > 0.0 {
+                ((e_net + e_heat) / 3600.0) / (dist / 1000.0)
+            } else {
+                0.0
+            },
             temp_start_c: temp0,
             temp_end_c: temp,
             temp_max_c: temp_max,

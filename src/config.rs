@@ -773,7 +773,11 @@ impl VehicleConfig {
             if v.is_finite() && (lo..=hi).contains(&v) {
                 Ok(())
             } else {
-                Err(bad(field, format!("{v}"), &format!("{what} in [{lo}, {hi}]")))
+                Err(bad(
+                    field,
+                    format!("{v}"),
+                    &format!("{what} in [{lo}, {hi}]"),
+                ))
             }
         };
         let e = &self.environment;
@@ -897,7 +901,10 @@ impl VehicleConfig {
             let d = BatteryParams::default();
             for (field, differs) in [
                 ("battery.capacity_ah", b.capacity_ah != d.capacity_ah),
-                ("battery.resistance_ohm", b.resistance_ohm != d.resistance_ohm),
+                (
+                    "battery.resistance_ohm",
+                    b.resistance_ohm != d.resistance_ohm,
+                ),
                 ("battery.ocv_soc", b.ocv_soc != d.ocv_soc),
                 ("battery.ocv_v", b.ocv_v != d.ocv_v),
             ] {
@@ -911,7 +918,13 @@ impl VehicleConfig {
                 }
             }
             let cell = crate::models::cell::CellTable::load(&c.cell, self.base_dir.as_deref())
-                .map_err(|e| bad("battery.cells.cell", format!("\"{}\"", c.cell), &e.to_string()))?;
+                .map_err(|e| {
+                    bad(
+                        "battery.cells.cell",
+                        format!("\"{}\"", c.cell),
+                        &e.to_string(),
+                    )
+                })?;
             let (lo, hi) = cell.temperature_range_c();
             range(
                 "environment.ambient_temperature_c",

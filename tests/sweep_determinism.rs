@@ -43,6 +43,7 @@ fn grid() -> Grid {
         ],
         seeds: 2,
         master_seed: 3,
+        ambient_temperature_c: Vec::new(),
     }
 }
 

@@ -34,9 +34,7 @@ impl Battery {
     /// `cells` model (a relative path is taken relative to `base_dir`).
     pub fn new(params: BatteryParams, base_dir: Option<&Path>) -> Result<Self, crate::Error> {
         let cell = match params.model {
-            BatteryModel::Cells => Some(Arc::new(
-                CellTable::load(&params.cells.cell, base_dir)?,
-            )),
+            BatteryModel::Cells => Some(Arc::new(CellTable::load(&params.cells.cell, base_dir)?)),
             BatteryModel::Rint => None,
         };
         Ok(Self { params, cell })

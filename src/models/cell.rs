@@ -151,7 +151,9 @@ impl CellTable {
         }
         for (field, axis) in [("temperature_c", &t.temperature_c), ("soc", &t.soc)] {
             if axis.len() < 2 {
-                return Err(err(format!("field `{field}`: expected at least 2 breakpoints")));
+                return Err(err(format!(
+                    "field `{field}`: expected at least 2 breakpoints"
+                )));
             }
             for (i, w) in axis.windows(2).enumerate() {
                 if !(w[0].is_finite() && w[1].is_finite() && w[1] > w[0]) {
@@ -164,7 +166,9 @@ impl CellTable {
             }
         }
         if t.soc[0] > 0.0 || t.soc[t.soc.len() - 1] < 1.0 {
-            return Err(err("field `soc`: expected breakpoints covering 0 to 1".into()));
+            return Err(err(
+                "field `soc`: expected breakpoints covering 0 to 1".into()
+            ));
         }
         let (nt, ns) = (t.temperature_c.len(), t.soc.len());
         for (field, grid, min) in [
@@ -265,7 +269,9 @@ mod tests {
 
     #[test]
     fn malformed_tables_name_the_field() {
-        let text = BUILTIN_CELLS[0].1.replacen("capacity_ah = ", "capacity_ah = -", 1);
+        let text = BUILTIN_CELLS[0]
+            .1
+            .replacen("capacity_ah = ", "capacity_ah = -", 1);
         let e = CellTable::from_toml_str(&text, Path::new("c.toml")).unwrap_err();
         assert!(e.to_string().contains("capacity_ah"), "{e}");
         let e = CellTable::load("no_such_cell.toml", None).unwrap_err();

@@ -139,9 +139,7 @@ impl Plant {
     /// limits keep callers inside it).
     pub fn battery_step(&self, soc: f64, temp_c: f64, p_bat_w: f64, dt_s: f64) -> BatteryStep {
         let b = &self.battery;
-        let (soc_next, i) = b
-            .step(soc, temp_c, p_bat_w, dt_s)
-            .unwrap_or((soc, 0.0));
+        let (soc_next, i) = b.step(soc, temp_c, p_bat_w, dt_s).unwrap_or((soc, 0.0));
         let heat = b.joule_heat_w(i, soc, temp_c);
         BatteryStep {
             soc: soc_next,

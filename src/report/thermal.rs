@@ -38,7 +38,11 @@ pub fn thermal_figure(rows: &[ThermalRow], path: &Path) -> Result<(), PlotError>
             names.push(r.scenario.clone());
         }
     }
-    let t_lo = rows.iter().map(|r| r.ambient_c).fold(f64::INFINITY, f64::min) - 3.0;
+    let t_lo = rows
+        .iter()
+        .map(|r| r.ambient_c)
+        .fold(f64::INFINITY, f64::min)
+        - 3.0;
     let t_hi = rows
         .iter()
         .map(|r| r.ambient_c)
@@ -47,10 +51,10 @@ pub fn thermal_figure(rows: &[ThermalRow], path: &Path) -> Result<(), PlotError>
     type Get = fn(&ThermalRow) -> f64;
     let specs: [(&str, &str, Get, Option<Get>); 3] = [
         (
-            "Battery energy per km",
+            "Energy from the cells per km (terminal + I²R)",
             "Wh/km",
-            |r| r.ego_wh_per_km,
-            Some(|r| r.lead_wh_per_km),
+            |r| r.ego_chemical_wh_per_km,
+            Some(|r| r.lead_chemical_wh_per_km),
         ),
         (
             "Regenerated share of the braking energy",
@@ -89,13 +93,16 @@ pub fn thermal_figure(rows: &[ThermalRow], path: &Path) -> Result<(), PlotError>
                 rows.iter()
                     .filter(|r| &r.scenario == name)
                     .map(|r| (r.ambient_c, f(r)))
+                    .filter(|p| p.1.is_finite())
                     .collect()
             };
             let e = pts(ego);
             ch.draw_series(LineSeries::new(e.clone(), c.stroke_width(2)))
                 .map_err(|er| err(&er))?
                 .label(name.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                });
             ch.draw_series(e.iter().map(|&p| Circle::new(p, 4, c.filled())))
                 .map_err(|er| err(&er))?;
             if let Some(l) = lead {

@@ -115,10 +115,22 @@ pub struct Summary {
     /// Joule heat in the ego pack over the lead's trip, Wh.
     pub ego_heat_wh: f64,
     /// Share of the ego's wheel braking energy returned to the battery
-    /// over the lead's trip, %.
+    /// over the lead's trip, % (NaN when the ego never braked: it slowed by
+    /// coasting only).
     pub ego_regen_pct: f64,
+    /// Ego steps over the lead's trip whose battery power sat at the charge
+    /// limit of its SOC and temperature (regeneration cut, friction brake
+    /// took the rest).
+    pub ego_charge_limited_steps: usize,
+    /// Lead steps whose regeneration the charge limit cut.
+    pub lead_charge_limited_steps: usize,
     /// The same for the lead (1:1 rule), %.
     pub lead_regen_pct: f64,
+    /// Ego energy taken from the cells' store (terminal energy + Joule
+    /// heat) on the same segment, Wh/km.
+    pub ego_chemical_wh_per_km: f64,
+    /// The same for the lead over its trip, Wh/km.
+    pub lead_chemical_wh_per_km: f64,
     /// Ego's mean deceleration while braking (a < −0.1 m/s²) over the
     /// lead's trip, m/s² (positive).
     pub ego_mean_braking_mps2: f64,
@@ -158,12 +170,13 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
     let d_start = crate::mpc::prediction::lead_state(sc, 0.0).d;
     let d_end = crate::mpc::prediction::lead_state(sc, res.trip_s).d;
     let seg = d_end - d_start;
-    let mut ego_j = 0.0;
+    let (mut ego_j, mut ego_heat_seg) = (0.0, 0.0);
     let mut t_in = None;
     let mut t_out = None;
     for s in steps {
         if s.ego_d_m >= d_start && s.ego_d_m < d_end {
             ego_j += s.p_bat_w * dt;
+            ego_heat_seg += s.heat_w * dt;
             t_in.get_or_insert(s.t_s);
         }
         if s.ego_d_m >= d_end && t_out.is_none() {
@@ -243,7 +256,9 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
     }
     // Pack temperature, heat and regeneration over the lead's trip.
     let trip_steps = &steps[..=k_end.min(steps.len().saturating_sub(1))];
-    let temp0 = steps.first().map_or(plant.initial_temperature_c(), |s| s.ego_temp_c);
+    let temp0 = steps
+        .first()
+        .map_or(plant.initial_temperature_c(), |s| s.ego_temp_c);
     let temp_end = steps.get(k_end + 1).map_or_else(
         || steps.last().map_or(temp0, |s| s.ego_temp_c),
         |s| s.ego_temp_c,
@@ -251,7 +266,12 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
     let temp_max = steps.iter().map(|s| s.ego_temp_c).fold(temp0, f64::max);
     let (mut ego_heat, mut ego_regen, mut ego_brake) = (0.0, 0.0, 0.0);
     let (mut decel_sum, mut decel_n) = (0.0, 0usize);
+    let mut charge_limited = 0usize;
     for s in trip_steps {
+        let lo = plant.battery.charge_limit_w(s.ego_soc, s.ego_temp_c);
+        if lo < 0.0 && s.p_bat_w <= lo + 1e-6 * lo.abs() + 1.0 {
+            charge_limited += 1;
+        }
         if s.ego_a_mps2 < -0.1 {
             decel_sum -= s.ego_a_mps2;
             decel_n += 1;
@@ -259,7 +279,9 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         ego_heat += s.heat_w * dt;
         ego_regen += (-s.p_bat_w).max(0.0) * dt;
         let f = plant.vehicle.params.mass_kg * s.ego_a_mps2
-            + plant.vehicle.road_load_n(s.ego_v_mps, sc.grade_at(s.ego_d_m));
+            + plant
+                .vehicle
+                .road_load_n(s.ego_v_mps, sc.grade_at(s.ego_d_m));
         ego_brake += (-f * s.ego_v_mps).max(0.0) * dt;
     }
     let red = res.crossings.iter().filter(|c| is_red(&c.state)).count();
@@ -340,12 +362,16 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         pack_temp_rise_k: temp_end - temp0,
         lead_pack_temp_rise_k: lead_e.temp_end_c - lead_e.temp_start_c,
         ego_heat_wh: ego_heat / 3600.0,
-        ego_regen_pct: if ego_brake > 0.0 {
+        ego_regen_pct: if ego_brake > 1.0 {
             100.0 * ego_regen / ego_brake
         } else {
-            0.0
+            f64::NAN
         },
+        ego_charge_limited_steps: charge_limited,
+        lead_charge_limited_steps: lead_e.charge_limited_steps,
         lead_regen_pct: 100.0 * lead_e.regen_share,
+        ego_chemical_wh_per_km: per_km((ego_j + ego_heat_seg) / 3600.0),
+        lead_chemical_wh_per_km: per_km((lead_e.kwh + lead_e.kwh_heat) * 1000.0),
         ego_mean_braking_mps2: if decel_n > 0 {
             decel_sum / decel_n as f64
         } else {

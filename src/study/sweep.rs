@@ -220,7 +220,10 @@ impl Grid {
         if self.ambient_temperature_c.is_empty() {
             vec![None]
         } else {
-            self.ambient_temperature_c.iter().map(|&t| Some(t)).collect()
+            self.ambient_temperature_c
+                .iter()
+                .map(|&t| Some(t))
+                .collect()
         }
     }
 
@@ -248,23 +251,23 @@ impl Grid {
         let mut out = Vec::with_capacity(self.len());
         for sc in &self.scenarios {
             for ambient in self.ambients() {
-            for noise in &self.noise {
-                let seeds = if *noise == NoiseConfig::IDEAL {
-                    1
-                } else {
-                    self.seeds
-                };
-                for seed_index in 0..seeds {
-                    out.push(RunSpec {
-                        index: out.len(),
-                        scenario: sc.clone(),
-                        noise: *noise,
-                        seed_index,
-                        seed: run_seed(self.master_seed, sc, noise, seed_index),
-                        ambient_temperature_c: ambient,
-                    });
+                for noise in &self.noise {
+                    let seeds = if *noise == NoiseConfig::IDEAL {
+                        1
+                    } else {
+                        self.seeds
+                    };
+                    for seed_index in 0..seeds {
+                        out.push(RunSpec {
+                            index: out.len(),
+                            scenario: sc.clone(),
+                            noise: *noise,
+                            seed_index,
+                            seed: run_seed(self.master_seed, sc, noise, seed_index),
+                            ambient_temperature_c: ambient,
+                        });
+                    }
                 }
-            }
             }
         }
         out

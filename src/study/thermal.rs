@@ -31,6 +31,10 @@ pub struct ThermalRow {
     pub lead_wh_per_km: f64,
     /// Ego (MPC) energy on the same segment, Wh/km.
     pub ego_wh_per_km: f64,
+    /// Lead energy from the cells' store (terminal + Joule heat), Wh/km.
+    pub lead_chemical_wh_per_km: f64,
+    /// Ego energy from the cells' store, Wh/km.
+    pub ego_chemical_wh_per_km: f64,
     /// Same-segment saving of the ego over the lead, %.
     pub segment_saving_pct: f64,
     /// R_SOC, %.
@@ -47,6 +51,10 @@ pub struct ThermalRow {
     pub ego_heat_wh: f64,
     /// Ego's mean deceleration when braking (a < −0.1 m/s²), m/s².
     pub ego_mean_braking_mps2: f64,
+    /// Ego steps at the charge limit.
+    pub ego_charge_limited_steps: usize,
+    /// Lead steps at the charge limit.
+    pub lead_charge_limited_steps: usize,
     /// Collisions + red-light crossings.
     pub violations: usize,
     /// MPC fallbacks.
@@ -76,7 +84,10 @@ pub fn run_thermal(
     grid.validate_for(cfg)?;
     let specs = grid.runs();
     let runs = run_specs(cfg, plant, sur, scenarios, &specs, opts, &|r| {
-        progress(&r.spec.scenario, r.spec.ambient_temperature_c.unwrap_or(f64::NAN));
+        progress(
+            &r.spec.scenario,
+            r.spec.ambient_temperature_c.unwrap_or(f64::NAN),
+        );
     });
     Ok(runs
         .iter()
@@ -92,6 +103,8 @@ pub fn run_thermal(
                 charge_limit_kw: -p.battery.charge_limit_w(soc0, t) / 1e3,
                 lead_wh_per_km: s.lead_wh_per_km,
                 ego_wh_per_km: s.ego_wh_per_km,
+                lead_chemical_wh_per_km: s.lead_chemical_wh_per_km,
+                ego_chemical_wh_per_km: s.ego_chemical_wh_per_km,
                 segment_saving_pct: s.segment_saving_pct,
                 r_soc_pct: s.r_soc_pct,
                 lead_regen_pct: s.lead_regen_pct,
@@ -100,6 +113,8 @@ pub fn run_thermal(
                 lead_temp_rise_k: s.lead_pack_temp_rise_k,
                 ego_heat_wh: s.ego_heat_wh,
                 ego_mean_braking_mps2: s.ego_mean_braking_mps2,
+                ego_charge_limited_steps: s.ego_charge_limited_steps,
+                lead_charge_limited_steps: s.lead_charge_limited_steps,
                 violations: s.collisions + s.red_crossings,
                 fallbacks: s.fallbacks,
             }
@@ -110,19 +125,20 @@ pub fn run_thermal(
 /// Markdown table of the rows.
 pub fn markdown(rows: &[ThermalRow]) -> String {
     let mut md = String::new();
-    let _ = writeln!(md, "| scenario | ambient °C | R_b mΩ | charge limit kW | lead Wh/km | ego Wh/km | saving % | R_SOC % | regen lead % | regen ego % | ego mean braking m/s² | ΔT ego K | ΔT lead K | heat ego Wh | violations | fallbacks |");
+    let _ = writeln!(md, "| scenario | ambient °C | R_b mΩ | charge limit kW | lead Wh/km | ego Wh/km | lead Wh/km from cells | ego Wh/km from cells | saving % | R_SOC % | regen lead % | regen ego % | ego mean braking m/s² | ΔT ego K | ΔT lead K | heat ego Wh | steps at charge limit lead / ego | violations | fallbacks |");
     let _ = writeln!(
         md,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     );
     for r in rows {
         let _ = writeln!(
             md,
-            "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.2} | {:.1} | {:.1} | {:.2} | {:.2} | {:.2} | {:.1} | {} | {} |",
+            "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.2} | {:.1} | {} | {:.2} | {:.2} | {:.2} | {:.1} | {} / {} | {} | {} |",
             r.scenario, r.ambient_c, 1e3 * r.r_b_ohm, r.charge_limit_kw, r.lead_wh_per_km,
-            r.ego_wh_per_km, r.segment_saving_pct, r.r_soc_pct, r.lead_regen_pct, r.ego_regen_pct,
+            r.ego_wh_per_km, r.lead_chemical_wh_per_km, r.ego_chemical_wh_per_km, r.segment_saving_pct, r.r_soc_pct, r.lead_regen_pct,
+            if r.ego_regen_pct.is_finite() { format!("{:.1}", r.ego_regen_pct) } else { "— (no braking)".into() },
             r.ego_mean_braking_mps2, r.ego_temp_rise_k, r.lead_temp_rise_k, r.ego_heat_wh,
-            r.violations, r.fallbacks
+            r.lead_charge_limited_steps, r.ego_charge_limited_steps, r.violations, r.fallbacks
         );
     }
     md
