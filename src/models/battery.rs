@@ -262,7 +262,8 @@ mod tests {
     #[test]
     fn cold_limits_charge_power() {
         let b = bat();
-        assert!(b.charge_limit_w(0.5, -10.0) > 0.5 * b.charge_limit_w(0.5, 25.0));
+        // |limit| at −10 °C below half of that at 25 °C (lithium plating).
+        assert!(-b.charge_limit_w(0.8, -10.0) < 0.5 * -b.charge_limit_w(0.8, 25.0));
         assert!(b.charge_limit_w(0.5, 25.0) < 0.0);
         assert_eq!(b.charge_limit_w(1.0, 25.0), 0.0);
     }
