@@ -4,8 +4,8 @@
 
 use ecodrive::baseline::{evaluate_trace, SplitRule};
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::drivetrain::Surrogates;
 use ecodrive::models::Plant;
+use ecodrive::Car;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::scenario::Scenario;
 use ecodrive::sim::metrics::summarize;
@@ -13,12 +13,8 @@ use ecodrive::sim::{run, SimOptions};
 use ecodrive::study::sweep::Grid;
 use std::path::Path;
 
-fn setup(cfg: &VehicleConfig) -> (Plant, Surrogates) {
-    let plant = Plant::from_config(cfg).unwrap();
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
-    (plant, sur)
+fn setup(cfg: &VehicleConfig) -> Car {
+    Car::new(cfg.clone()).unwrap()
 }
 
 fn preset(text: &str) -> VehicleConfig {
@@ -58,8 +54,9 @@ fn udds_mps(dt: f64) -> Vec<f64> {
 fn energy_balance_closes_with_the_heat_term_over_a_whole_run() {
     // Cold, so that the charge limit and a high resistance are exercised.
     let cfg = at_ambient(-10.0);
-    let (plant, sur) = setup(&cfg);
-    let res = run(&cfg, &plant, &sur, &stop_and_go(), &SimOptions::default());
+    let car = setup(&cfg);
+    let plant = car.plant();
+    let res = run(&car, &stop_and_go(), &SimOptions::default());
     let dt = cfg.simulation.plant_dt_s;
     let cap = plant.battery.capacity_as();
     let (mut chem, mut term, mut heat, mut chem_soc) = (0.0, 0.0, 0.0, 0.0);
@@ -228,16 +225,15 @@ fn a_preset_without_the_new_fields_reproduces_the_stated_defaults_exactly() {
          [battery.thermal]\nconductance_w_per_k = 30.0\nheater_power_w = 0.0\ncooler_power_w = 0.0\n",
     );
     let sc = stop_and_go();
-    let (p1, s1) = setup(&plain);
-    let (p2, s2) = setup(&stated);
-    let r1 = run(&plain, &p1, &s1, &sc, &SimOptions::default());
-    let r2 = run(&stated, &p2, &s2, &sc, &SimOptions::default());
+    let (c1, c2) = (setup(&plain), setup(&stated));
+    let r1 = run(&c1, &sc, &SimOptions::default());
+    let r2 = run(&c2, &sc, &SimOptions::default());
     assert_eq!(r1.steps.len(), r2.steps.len());
     for (a, b) in r1.steps.iter().zip(&r2.steps) {
         assert_eq!(a, b);
     }
-    let m1 = summarize(&plain, &p1, &sc, &r1);
-    let m2 = summarize(&stated, &p2, &sc, &r2);
+    let m1 = summarize(&plain, c1.plant(), &sc, &r1);
+    let m2 = summarize(&stated, c2.plant(), &sc, &r2);
     assert_eq!(m1.r_soc_pct, m2.r_soc_pct);
     assert_eq!(m1.ego_wh_per_km, m2.ego_wh_per_km);
     assert_eq!(m1.pack_temp_start_c, 25.0);
@@ -250,10 +246,14 @@ fn cold_lowers_the_controllers_charge_bound_and_the_regenerated_share() {
     let sc = stop_and_go();
     let mut regen = Vec::new();
     for t in [25.0, -10.0] {
-        let cfg = at_ambient(t);
-        let (plant, sur) = setup(&cfg);
-        let res = run(&cfg, &plant, &sur, &sc, &SimOptions::default());
-        let s = summarize(&cfg, &plant, &sc, &res);
+        // The car built at 25 °C moved to the ambient, as sweeps do.
+        let car = setup(&VehicleConfig::builtin().unwrap())
+            .at_ambient_temperature(t)
+            .unwrap();
+        assert_eq!(car.plant().ambient_c(), t);
+        let plant = car.plant();
+        let res = run(&car, &sc, &SimOptions::default());
+        let s = summarize(car.config(), plant, &sc, &res);
         assert_eq!(s.collisions, 0);
         // No step charges faster than the limit at its SOC and temperature.
         for st in &res.steps {

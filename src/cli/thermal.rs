@@ -3,7 +3,7 @@
 use super::run::sim_options;
 use anyhow::Context;
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::Plant;
+use ecodrive::Car;
 use ecodrive::study::sweep::SweepOptions;
 use ecodrive::study::thermal::{markdown, run_thermal, STUDY_TEMPERATURES_C};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -44,10 +44,7 @@ pub fn run(cfg: &VehicleConfig, args: ThermalArgs) -> anyhow::Result<ExitCode> {
         cfg.environment.cabin.enabled = true;
     }
     let cfg = &cfg;
-    let plant = Plant::from_config(cfg)?;
-    let sur = plant
-        .drivetrain
-        .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
+    let car = Car::new(cfg.clone())?;
     let names: Vec<String> = if args.scenarios.is_empty() {
         let mut v: Vec<String> = Vec::new();
         for n in ecodrive::scenario::builtin_names() {
@@ -83,9 +80,7 @@ pub fn run(cfg: &VehicleConfig, args: ThermalArgs) -> anyhow::Result<ExitCode> {
         deterministic: true,
     };
     let rows = run_thermal(
-        cfg,
-        &plant,
-        &sur,
+        &car,
         &scenarios,
         &names,
         &args.ambient_temperature_c,

@@ -27,9 +27,8 @@
 //! clock measurements and differ between otherwise identical runs.
 
 use super::Stats;
+use crate::car::Car;
 use crate::config::VehicleConfig;
-use crate::models::drivetrain::Surrogates;
-use crate::models::Plant;
 use crate::mpc::noise::{predictor, run_seed, NoiseConfig, NoiseError};
 use crate::scenario::Scenario;
 use crate::sim::metrics::{summarize, Summary};
@@ -332,15 +331,15 @@ pub struct RunSpec {
 }
 
 impl RunSpec {
-    /// The preset and plant of this run: `cfg` and `plant` at the run's
-    /// ambient temperature (unchanged when it has none).
-    pub fn car(&self, cfg: &VehicleConfig, plant: &Plant) -> (VehicleConfig, Plant) {
-        let (mut c, mut p) = (cfg.clone(), plant.clone());
-        if let Some(t) = self.ambient_temperature_c {
-            c.environment.ambient_temperature_c = t;
-            p.environment.ambient_temperature_c = t;
+    /// The car of this run: `car` at the run's ambient temperature
+    /// (`car` itself when the run has none). Fails when the temperature is
+    /// outside what the car's pack model accepts ([`Grid::validate_for`]
+    /// checks a whole grid up front).
+    pub fn car(&self, car: &Car) -> Result<Car, crate::Error> {
+        match self.ambient_temperature_c {
+            Some(t) => car.at_ambient_temperature(t),
+            None => Ok(car.clone()),
         }
-        (c, p)
     }
 }
 
@@ -403,9 +402,7 @@ pub struct SweepRun {
 /// `progress` is called once per finished run (from worker threads).
 /// Specs whose scenario is missing from `scenarios` are skipped.
 pub fn run_specs(
-    cfg: &VehicleConfig,
-    plant: &Plant,
-    sur: &Surrogates,
+    car: &Car,
     scenarios: &BTreeMap<String, Arc<Scenario>>,
     specs: &[RunSpec],
     opts: &SweepOptions,
@@ -416,11 +413,12 @@ pub fn run_specs(
         .filter_map(|spec| {
             let sc = scenarios.get(&spec.scenario)?;
             let t0 = Instant::now();
-            let (cfg, plant) = spec.car(cfg, plant);
-            let (cfg, plant) = (&cfg, &plant);
-            let o = opts.run_options(cfg, spec);
-            let result = run(cfg, plant, sur, sc, &o);
-            let summary = summarize(cfg, plant, sc, &result);
+            // Grids are checked by `Grid::validate_for` before they run.
+            let car = spec.car(car).ok()?;
+            let car = &car;
+            let o = opts.run_options(car.config(), spec);
+            let result = run(car, sc, &o);
+            let summary = summarize(car.config(), car.plant(), sc, &result);
             let r = SweepRun {
                 spec: spec.clone(),
                 hard_gap_infeasible_updates: result

@@ -3,9 +3,7 @@
 //! ambient at the start, ideal V2X. One row per (scenario, temperature).
 
 use super::sweep::{run_specs, Grid, SweepError, SweepOptions};
-use crate::config::VehicleConfig;
-use crate::models::drivetrain::Surrogates;
-use crate::models::Plant;
+use crate::car::Car;
 use crate::mpc::noise::NoiseConfig;
 use crate::scenario::Scenario;
 use serde::Serialize;
@@ -63,11 +61,8 @@ pub struct ThermalRow {
 
 /// Run `names` × `temps` (ideal V2X, deterministic budgets) in parallel;
 /// `progress` is called once per finished run.
-#[allow(clippy::too_many_arguments)]
 pub fn run_thermal(
-    cfg: &VehicleConfig,
-    plant: &Plant,
-    sur: &Surrogates,
+    car: &Car,
     scenarios: &BTreeMap<String, Arc<Scenario>>,
     names: &[String],
     temps: &[f64],
@@ -81,22 +76,25 @@ pub fn run_thermal(
         master_seed: 0,
         ambient_temperature_c: temps.to_vec(),
     };
-    grid.validate_for(cfg)?;
+    grid.validate_for(car.config())?;
     let specs = grid.runs();
-    let runs = run_specs(cfg, plant, sur, scenarios, &specs, opts, &|r| {
+    let runs = run_specs(car, scenarios, &specs, opts, &|r| {
         progress(
             &r.spec.scenario,
             r.spec.ambient_temperature_c.unwrap_or(f64::NAN),
         );
     });
-    Ok(runs
-        .iter()
+    let soc0 = car.config().simulation.soc0;
+    runs.iter()
         .map(|r| {
-            let (_, p) = r.spec.car(cfg, plant);
+            let c = r.spec.car(car).map_err(|e| SweepError::Grid {
+                field: "ambient_temperature_c".into(),
+                message: e.to_string(),
+            })?;
+            let p = c.plant();
             let s = &r.summary;
             let t = p.initial_temperature_c();
-            let soc0 = cfg.simulation.soc0;
-            ThermalRow {
+            Ok(ThermalRow {
                 scenario: r.spec.scenario.clone(),
                 ambient_c: s.ambient_temperature_c,
                 r_b_ohm: p.battery.resistance_ohm(soc0, t),
@@ -117,9 +115,9 @@ pub fn run_thermal(
                 lead_charge_limited_steps: s.lead_charge_limited_steps,
                 violations: s.collisions + s.red_crossings,
                 fallbacks: s.fallbacks,
-            }
+            })
         })
-        .collect())
+        .collect()
 }
 
 /// Markdown table of the rows.
