@@ -5,12 +5,12 @@
 use ecodrive::baseline::{evaluate_trace, SplitRule};
 use ecodrive::config::VehicleConfig;
 use ecodrive::models::Plant;
-use ecodrive::Car;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::scenario::Scenario;
 use ecodrive::sim::metrics::summarize;
 use ecodrive::sim::{run, SimOptions};
 use ecodrive::study::sweep::Grid;
+use ecodrive::Car;
 use std::path::Path;
 
 fn setup(cfg: &VehicleConfig) -> Car {

@@ -270,7 +270,6 @@ mod tests {
 
     #[test]
     fn limits_keep_square_root_inside_domain() {
-        let b = bat();
         for b in [bat(), rint()] {
             for t in [-20.0, 25.0, 45.0] {
                 for soc in [0.0, 0.3, 0.8, 1.0] {

@@ -64,7 +64,7 @@ pub fn thermal_figure(rows: &[ThermalRow], path: &Path) -> Result<(), PlotError>
         ),
         ("R_SOC of the ego over its lead", "%", |r| r.r_soc_pct, None),
     ];
-    for (panel, (caption, unit, ego, lead)) in panels.iter().zip(specs) {
+    for (pi, (panel, (caption, unit, ego, lead))) in panels.iter().zip(specs).enumerate() {
         let vals: Vec<f64> = rows
             .iter()
             .flat_map(|r| std::iter::once(ego(r)).chain(lead.map(|l| l(r))))
@@ -125,8 +125,13 @@ pub fn thermal_figure(rows: &[ThermalRow], path: &Path) -> Result<(), PlotError>
                     .map_err(|er| err(&er))?;
             }
         }
+        if pi != 1 {
+            // one legend (same colours in every panel), where the middle
+            // panel has room
+            continue;
+        }
         ch.configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(SeriesLabelPosition::LowerRight)
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(150, 150, 150))
             .label_font(("sans-serif", 13))

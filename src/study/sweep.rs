@@ -984,9 +984,9 @@ impl Table {
             .map(|i| self.text(i, "ambient_temperature_c"))
             .collect();
         let several_temps = temps.iter().any(|t| *t != temps[0]);
-        for i in 0..self.rows.len() {
+        for (i, temp) in temps.iter().enumerate() {
             let scenario = if several_temps {
-                format!("{} @ {} °C", self.text(i, "scenario"), temps[i])
+                format!("{} @ {temp} °C", self.text(i, "scenario"))
             } else {
                 self.text(i, "scenario")
             };
