@@ -21,13 +21,15 @@
 //! let cfg = car.config();
 //! let (n, dt) = (cfg.horizon_steps(), cfg.controller.dt_s);
 //! let mut mpc = Mpc::new(&car, MpcOptions::default());
-//! let mut x = PlantState { t_s: 0.0, d_m: 0.0, v_mps: 10.0, soc: 0.8 };
+//! let mut x = PlantState { t_s: 0.0, d_m: 0.0, v_mps: 10.0, soc: 0.8, temp_c: 25.0 };
 //! let (mut tf, mut tr) = (0.0, 0.0);
 //! for update in 0..3 {
 //!     let t = update as f64;
 //!     // The lead: 25 m ahead at t = 0, cruising at 10 m/s.
 //!     let lead = Prediction::constant_speed(25.0 + 10.0 * t, 10.0, n, dt);
-//!     let now = Measured { d_m: x.d_m, v_mps: x.v_mps, soc: x.soc, t_front_nm: tf, t_rear_nm: tr };
+//!     let now = Measured {
+//!         d_m: x.d_m, v_mps: x.v_mps, soc: x.soc, temp_c: x.temp_c, t_front_nm: tf, t_rear_nm: tr,
+//!     };
 //!     let plan = mpc.update(t, &now, &lead, &Road::default());
 //!     for u in &plan.inputs[..10] {
 //!         x = car.plant().step(&x, u, 0.0, dt).next;

@@ -261,7 +261,9 @@ impl Default for MpcOptions {
 /// let dt = car.config().controller.dt_s;
 /// // A lead 30 m ahead cruising at 12 m/s; no signals, flat road.
 /// let lead = Prediction::constant_speed(30.0, 12.0, n, dt);
-/// let now = Measured { d_m: 0.0, v_mps: 12.0, soc: 0.8, t_front_nm: 20.0, t_rear_nm: 20.0 };
+/// let now = Measured {
+///     d_m: 0.0, v_mps: 12.0, soc: 0.8, temp_c: 25.0, t_front_nm: 20.0, t_rear_nm: 20.0,
+/// };
 /// let plan = mpc.update(0.0, &now, &lead, &Road::default());
 /// assert_eq!(plan.inputs.len(), n);
 /// assert_eq!(mpc.last_record().unwrap().status, "optimal");
