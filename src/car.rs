@@ -92,4 +92,22 @@ impl Car {
     pub fn surrogates(&self) -> &Surrogates {
         &self.0.surrogates
     }
+
+    /// The same car in ambient `t_c` (°C): preset and plant with
+    /// `environment.ambient_temperature_c = t_c`, the surrogates reused (they
+    /// do not depend on temperature). The preset's battery-temperature
+    /// fields are validated again (the ambient must lie within the cell
+    /// table's range).
+    pub fn at_ambient_temperature(&self, t_c: f64) -> Result<Self, crate::Error> {
+        let mut config = self.0.config.clone();
+        config.environment.ambient_temperature_c = t_c;
+        config.validate_thermal(Path::new("<preset>"))?;
+        let mut plant = self.0.plant.clone();
+        plant.environment.ambient_temperature_c = t_c;
+        Ok(Self(Arc::new(Parts {
+            config,
+            plant,
+            surrogates: self.0.surrogates.clone(),
+        })))
+    }
 }

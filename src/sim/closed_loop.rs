@@ -114,6 +114,7 @@ impl ClosedLoop {
             d_m: lead0.d - sc.lead_length_m - cfg.simulation.initial_gap_m,
             v_mps: lead0.v,
             soc: cfg.simulation.soc0,
+            temp_c: car.plant().initial_temperature_c(),
         };
         let init = cruise_input(car.plant(), x.v_mps, sc.grade_at(x.d_m));
         let schedule = Schedule {
@@ -320,6 +321,7 @@ impl ClosedLoop {
             d_m: x.d_m,
             v_mps: x.v_mps,
             soc: x.soc,
+            temp_c: x.temp_c,
             t_front_nm: self.torques_fed_back.0,
             t_rear_nm: self.torques_fed_back.1,
         };
@@ -385,6 +387,7 @@ impl ClosedLoop {
             ego_v_mps: x.v_mps,
             ego_a_mps2: (r.next.v_mps - x.v_mps) / dt,
             ego_soc: x.soc,
+            ego_temp_c: x.temp_c,
             t_front_nm: r.applied.t_front_nm,
             t_rear_nm: r.applied.t_rear_nm,
             t_front_plan_nm: u_plan.t_front_nm,
@@ -393,6 +396,9 @@ impl ClosedLoop {
             p_front_w: r.p_front_w,
             p_rear_w: r.p_rear_w,
             p_bat_w: r.p_bat_w,
+            i_bat_a: r.i_bat_a,
+            u_oc_v: r.u_oc_v,
+            heat_w: r.heat_w,
             lead_d_m: lead.d,
             lead_rear_m: lead_rear,
             lead_v_mps: lead.v,

@@ -111,6 +111,8 @@ pub struct StepRecord {
     pub ego_a_mps2: f64,
     /// Ego SOC at the start of the step.
     pub ego_soc: f64,
+    /// Ego pack temperature at the start of the step, °C.
+    pub ego_temp_c: f64,
     /// Applied front torque, N·m.
     pub t_front_nm: f64,
     /// Applied rear torque, N·m.
@@ -127,6 +129,12 @@ pub struct StepRecord {
     pub p_rear_w: f64,
     /// Battery power, W.
     pub p_bat_w: f64,
+    /// Battery current, A.
+    pub i_bat_a: f64,
+    /// Open-circuit voltage, V.
+    pub u_oc_v: f64,
+    /// Joule heat in the pack, W.
+    pub heat_w: f64,
     /// Lead front-bumper position, m.
     pub lead_d_m: f64,
     /// Lead rear-bumper position, m.
