@@ -646,7 +646,6 @@ impl PyController {
             }
             let b = &self.vehicle.built;
             let n = b.cfg.horizon_steps();
-            let dt = b.cfg.controller.dt_s;
             let ego = ego_arg(ego_state)?;
             let pred = prediction_arg(lead_prediction, n)?;
             let road: Option<Scenario> = match signals.filter(|s| !s.is_none()) {

@@ -50,6 +50,10 @@ fn io_kind(e: &(dyn StdError + 'static)) -> Option<io::ErrorKind> {
         if let Some(ioe) = c.downcast_ref::<io::Error>() {
             return Some(ioe.kind());
         }
+        // A sweep's I/O error carries its cause in the message, not as a source.
+        if let Some(ecodrive::study::sweep::SweepError::Io { error, .. }) = c.downcast_ref() {
+            return Some(error.kind());
+        }
         cur = c.source();
     }
     None

@@ -189,6 +189,23 @@ fn get_path_mut<'a>(tree: &'a mut Value, path: &[String]) -> Option<&'a mut Valu
     path.iter().try_fold(tree, |v, k| v.get_mut(k))
 }
 
+fn same_car(a: &VehicleConfig, b: &VehicleConfig) -> bool {
+    let strip = |c: &VehicleConfig| VehicleConfig {
+        base_dir: None,
+        ..c.clone()
+    };
+    let maps = |c: &VehicleConfig| {
+        [&c.motors.front.map, &c.motors.rear.map].map(|m| {
+            if ecodrive::maps::BUILTIN_MAPS.iter().any(|(n, _)| n == m) {
+                PathBuf::from(m)
+            } else {
+                c.resolve_map_path(m)
+            }
+        })
+    };
+    strip(a) == strip(b) && maps(a) == maps(b)
+}
+
 #[pymethods]
 impl PyVehicle {
     /// The built-in default preset (SPEC §9): 1780 kg, MC_AC75 × 0.75 in
@@ -302,6 +319,22 @@ impl PyVehicle {
         })
     }
 
+    /// The inputs ``(t_front_nm, t_rear_nm, brake_n)`` that hold speed
+    /// ``v_mps`` on grade ``grade_rad`` with the 1:1 split rule (how the
+    /// closed loop starts the car: its torques at the first update).
+    #[pyo3(signature = (v_mps, grade_rad=0.0))]
+    fn cruise_inputs(&self, v_mps: f64, grade_rad: f64) -> PyResult<(f64, f64, f64)> {
+        if !(v_mps.is_finite() && v_mps >= 0.0 && grade_rad.is_finite()) {
+            return Err(PyValueError::new_err(format!(
+                "cruise_inputs: expected a speed ≥ 0 and a finite grade, found v_mps = {v_mps}, grade_rad = {grade_rad}"
+            )));
+        }
+        let p = &self.built.plant;
+        let f = p.vehicle.required_force_n(v_mps, 0.0, grade_rad);
+        let s = p.drivetrain.rule_split(v_mps, f);
+        Ok((s.t_front_nm, s.t_rear_nm, s.brake_n))
+    }
+
     /// The preset's name.
     #[getter]
     fn name(&self) -> String {
@@ -326,10 +359,13 @@ impl PyVehicle {
         self.built.cfg.controller.dt_s
     }
 
+    /// Equal presets describe the same car: every field equal and the motor
+    /// maps the same (the directory of a preset file matters only for maps
+    /// given by relative path).
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other
             .cast::<PyVehicle>()
-            .is_ok_and(|o| o.get().built.cfg == self.built.cfg)
+            .is_ok_and(|o| same_car(&o.get().built.cfg, &self.built.cfg))
     }
 
     fn __repr__(&self) -> String {

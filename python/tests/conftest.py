@@ -43,9 +43,10 @@ class Cli:
         """The message the CLI prints for a failing command (after `error: `)."""
         r = self.run(*args, check=False)
         assert r.returncode == 2, (r.returncode, r.stdout, r.stderr)
-        lines = [l for l in r.stderr.splitlines() if l.startswith("error: ")]
-        assert lines, r.stderr
-        return lines[-1][len("error: "):]
+        i = r.stderr.rfind("error: ")
+        assert i >= 0, r.stderr
+        msg = r.stderr[i + len("error: "):]
+        return msg[:-1] if msg.endswith("\n") else msg
 
     def json(self, *args):
         return json.loads(self.run(*args).stdout)

@@ -37,10 +37,9 @@ def test_plan_arrays_and_first_update_of_the_closed_loop(setup):
     n, dt = v.horizon_steps, v.dt_s
     c = Controller(v, road=sc)
     ego = start_state(v, sc)
-    # the closed loop starts at the lead's speed with the cruise torques; the
-    # analog's lead starts at rest, where those are 0
-    assert ego["v_mps"] == 0.0
-    plan = c.update(0.0, {**ego, "t_front_nm": 0.0, "t_rear_nm": 0.0}, ideal_prediction(sc, 0.0, n, dt))
+    # the closed loop starts at the lead's speed with the torques that hold it
+    tf, tr, _ = v.cruise_inputs(ego["v_mps"], sc.grade_at(ego["d_m"]))
+    plan = c.update(0.0, {**ego, "t_front_nm": tf, "t_rear_nm": tr}, ideal_prediction(sc, 0.0, n, dt))
     assert plan.source == "mpc" and plan.status in ("optimal", "acceptable")
     for a, shape in ((plan.t_front_nm, (n,)), (plan.t_rear_nm, (n,)), (plan.brake_n, (n,)),
                      (plan.d_m, (n + 1,)), (plan.v_mps, (n + 1,)), (plan.soc, (n + 1,))):
@@ -48,7 +47,7 @@ def test_plan_arrays_and_first_update_of_the_closed_loop(setup):
     assert (plan.t_front_now, plan.t_rear_now, plan.brake_now) == (plan.t_front_nm[0], plan.t_rear_nm[0], plan.brake_n[0])
     assert plan.input_at(0.55) == (plan.t_front_nm[5], plan.t_rear_nm[5], plan.brake_n[5])
     assert plan.input_at(-1.0) is None and plan.input_at(100.0) is None
-    assert plan.d_m[0] == pytest.approx(ego["d_m"]) and plan.v_mps[0] == 0.0
+    assert plan.d_m[0] == pytest.approx(ego["d_m"]) and plan.v_mps[0] == ego["v_mps"]
     ref = simulate(v, sc).updates
     assert plan.chosen == ref["chosen"][0]
     assert plan.iterations == ref["iterations"][0]
@@ -103,8 +102,8 @@ def test_signals_per_update_and_road_profiles(setup):
     ego = start_state(v, sc)
     pred = ideal_prediction(sc, 0.0, n, dt)
     with_road = Controller(v, road=sc).update(0.0, ego, pred)
-    given = Controller(v, speed_limit=list(zip(sc.speed_limit["from_m"], sc.speed_limit["value"]))).update(
-        0.0, ego, pred, signals=sc.signals)
+    given = Controller(v, speed_limit=list(zip(sc.speed_limit["from_m"], sc.speed_limit["value"])),
+                       grade=sc.grade).update(0.0, ego, pred, signals=sc.signals)
     assert (given.chosen, given.iterations, given.objective) == (with_road.chosen, with_road.iterations, with_road.objective)
     # no signals: a different problem
     free = Controller(v).update(0.0, ego, pred, signals=[])

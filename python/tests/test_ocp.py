@@ -52,11 +52,16 @@ def test_dict_text_and_path_give_the_same_solution():
     c = solve_ocp(path.read_text())
     # numpy arrays inside the dict are accepted
     doc["lead"]["d"] = np.array(doc["lead"]["d"])
-    doc["grade"] = np.asarray(doc["grade"], dtype=np.float32).astype(np.float64)
+    doc["grade"] = np.asarray(doc["grade"])
+    doc["horizon"]["n"] = np.int64(doc["horizon"]["n"])
     d = solve_ocp(doc)
+    # Python's float parsing is correctly rounded, serde_json's (the path and
+    # the text) may differ from it in the last bit of an input
+    np.testing.assert_array_equal(c.u, a.u)
     for s in (b, c, d):
-        assert (s.status, s.iterations, s.objective) == (a.status, a.iterations, a.objective)
-        np.testing.assert_array_equal(s.u, a.u)
+        assert (s.status, s.iterations) == (a.status, a.iterations)
+        assert s.objective == pytest.approx(a.objective, rel=1e-12)
+        np.testing.assert_allclose(s.u, a.u, rtol=1e-9, atol=1e-9)
 
 
 def test_warm_start_and_shift():

@@ -99,7 +99,7 @@ def test_from_arrays_errors_name_the_sample():
     with pytest.raises(ValueError, match=r"signals\[0\].intervals\[0\]: field `end_s`"):
         Scenario.from_arrays(t, np.arange(5.0), np.ones(5),
                              signals=[{"id": "s", "stop_line_m": 2.0, "intervals": [(1.0, 0.5, "red")]}])
-    with pytest.raises(ValueError, match=r"signals: field `\[0\].intervals\[0\].state`: unknown variant `blue`"):
+    with pytest.raises(ValueError, match=r"signals: field `\[0\].intervals\[0\]\[2\]`: unknown variant `blue`, expected one of `green`, `yellow`, `red`"):
         Scenario.from_arrays(t, np.arange(5.0), np.ones(5),
                              signals=[{"id": "s", "stop_line_m": 2.0, "intervals": [(0.0, 1.0, "blue")]}])
     with pytest.raises(ValueError, match=r"grade_rad\[0\]: field `value`"):
@@ -115,9 +115,12 @@ def test_import_sumo_matches_the_cli(cli, repo, tmp_path):
     sc = Scenario.import_sumo(repo / FIX / "mini.net.xml", repo / FIX / "mini.fcd.xml.gz",
                               repo / FIX / "mini.tls.xml", "lead00")
     ref = Scenario.load(out)
+    # the file holds the imported scenario at its written precision
+    assert Scenario.from_json(sc.to_json(), name=str(out)).lead.keys() == ref.lead.keys()
+    again = Scenario.from_json(sc.to_json())
     for k in ref.lead:
-        np.testing.assert_array_equal(sc.lead[k], ref.lead[k])
-    assert sc.signals == ref.signals
+        np.testing.assert_array_equal(again.lead[k], ref.lead[k])
+    assert again.signals == ref.signals
     assert len(sc.signals) == 2
     with pytest.raises(ValueError) as e:
         Scenario.import_sumo(repo / FIX / "mini.net.xml", repo / FIX / "mini.fcd.xml.gz",

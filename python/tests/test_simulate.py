@@ -155,11 +155,14 @@ def test_baseline_is_the_clis(cli, repo):
         assert r["rule"] == pytest.approx(ref["rule"], rel=1e-12)
         assert r["optimal_split"] == pytest.approx(ref["optimal_split"], rel=1e-12)
         assert r["optimal_split_saving_pct"] == pytest.approx(ref["optimal_split_saving_pct"], rel=1e-12)
-    rows = np.loadtxt(repo / "data" / "cycles" / "hwfet.csv", delimiter=",", skiprows=1, comments="#")
+    with open(repo / "data" / "cycles" / "hwfet.csv") as f:
+        rows = list(csv.DictReader(l for l in f if not l.startswith("#")))
+    t = np.array([float(r["time_s"]) for r in rows])
+    speed = np.array([float(r["speed_mps"]) for r in rows])
     ref = baseline("hwfet")
-    arr = baseline((rows[:, 0], rows[:, 1]), name="hwfet")
+    arr = baseline((t, speed), name="hwfet")
     assert arr == ref
-    assert baseline({"time_s": list(rows[:, 0]), "speed_mps": rows[:, 1]}, name="hwfet") == ref
+    assert baseline({"time_s": list(t), "speed_mps": speed}, name="hwfet") == ref
     heavy = baseline("hwfet", Vehicle.defaults().replace(mass_kg=2400))
     assert heavy["rule"]["kwh"] > ref["rule"]["kwh"]
 
