@@ -298,7 +298,7 @@ fn options_arg(
             match key.as_str() {
                 "max_time_s" => {
                     let x: f64 = v.extract()?;
-                    if !(x > 0.0) {
+                    if x.is_nan() || x <= 0.0 {
                         return Err(PyValueError::new_err(format!(
                             "option max_time_s: expected a time > 0 s, found {x}"
                         )));

@@ -224,7 +224,7 @@ pub fn solve_ocp(
         if relaxed {
             inst.options.same_sign_torques = false;
         }
-        if !(max_time_s > 0.0) {
+        if max_time_s.is_nan() || max_time_s <= 0.0 {
             return Err(PyValueError::new_err(format!(
                 "max_time_s: expected a time > 0 s, found {max_time_s}"
             )));

@@ -253,6 +253,7 @@ impl PyScenario {
     /// message lists ids that are). The GIL is released while importing.
     #[staticmethod]
     #[pyo3(signature = (net, fcd, tls, vehicle_id, *, name=None, lead_length_m=5.0, lookahead_s=60.0))]
+    #[allow(clippy::too_many_arguments)]
     fn import_sumo(
         py: Python<'_>,
         net: PathBuf,
