@@ -2,45 +2,25 @@
 //! simulator loop (SUMO through traci, a co-simulation, a test bench).
 
 use crate::convert::{arr1, from_value, to_py, to_value, Loc};
-use crate::errors::{detached, guard, IntoPy};
+use crate::errors::{detached, guard};
 use crate::scenario::PyScenario;
-use crate::vehicle::{Built, PyVehicle};
+use crate::vehicle::PyVehicle;
 use ecodrive::models::PlantInput;
-use ecodrive::mpc::build::Measured;
 use ecodrive::mpc::fallback::car_following_input;
-use ecodrive::mpc::prediction::Prediction;
-use ecodrive::mpc::{Mpc, MpcOptions, PlanSource, UpdateRecord};
-use ecodrive::scenario::{LeadSample, Metadata, Scenario, Signal};
+use ecodrive::mpc::{Measured, Mpc, MpcOptions, PlanSource, Prediction, UpdateRecord};
+use ecodrive::scenario::{Road, Signal};
+use ecodrive::Controller as _;
 use numpy::{AllowTypeChange, PyArrayLike1};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
-use std::sync::{Arc, Mutex};
+use std::sync::Mutex;
 
-/// The MPC with the car it plans for. `mpc` borrows from `built`, which
-/// the `Arc` keeps alive and in place for as long as `mpc` exists (`mpc`
-/// is declared first, so it is dropped first).
-struct Owned {
-    mpc: Mpc<'static>,
-    /// The plan of the last update, for the torques measured "now" when
-    /// the caller gives none.
+/// The MPC and the last plan it returned (for the torques applied "now"
+/// when the caller gives none).
+struct State {
+    mpc: Mpc,
     last: Option<ecodrive::mpc::Plan>,
-    _built: Arc<Built>,
-}
-
-impl Owned {
-    fn new(built: Arc<Built>, opts: MpcOptions) -> Self {
-        let mpc = Mpc::new(&built.cfg, &built.plant, &built.sur, opts);
-        // SAFETY: `mpc` holds references into `*built`, a heap allocation
-        // owned by the `Arc` stored beside it in this struct; the allocation
-        // never moves and outlives `mpc` (dropped first, field order).
-        let mpc: Mpc<'static> = unsafe { std::mem::transmute::<Mpc<'_>, Mpc<'static>>(mpc) };
-        Self {
-            mpc,
-            last: None,
-            _built: built,
-        }
-    }
 }
 
 /// The eco-driving MPC (SPEC §5–6) as a controller for your own simulator
@@ -70,8 +50,8 @@ impl Owned {
 #[pyclass(module = "ecodrive", name = "Controller", frozen)]
 pub struct PyController {
     vehicle: PyVehicle,
-    road: Arc<Scenario>,
-    state: Mutex<Owned>,
+    road: Road,
+    state: Mutex<State>,
     opts: MpcOptions,
 }
 
@@ -84,7 +64,9 @@ pub struct PyPlan {
     dt_s: f64,
     source: PlanSource,
     inputs: Vec<PlantInput>,
-    states: Vec<[f64; 3]>,
+    positions: Vec<f64>,
+    speeds: Vec<f64>,
+    soc: Vec<f64>,
     now: PlantInput,
     record: UpdateRecord,
 }
@@ -137,23 +119,24 @@ impl PyPlan {
         arr1(py, self.inputs.iter().map(|u| u.brake_n).collect()).into_any()
     }
 
-    /// Planned positions, m, k = 0..n (the OCP model's rollout of the
-    /// planned inputs; empty unless ``source == "mpc"``): float64 (n+1,).
+    /// Planned front-bumper positions at the steps' starts, m, k = 0..n:
+    /// float64 (n+1,); empty unless ``source == "mpc"``.
     #[getter]
     fn d_m<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        arr1(py, self.states.iter().map(|x| x[0]).collect()).into_any()
+        arr1(py, self.positions.clone()).into_any()
     }
 
     /// Planned speeds, m/s, k = 0..n (as :attr:`d_m`).
     #[getter]
     fn v_mps<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        arr1(py, self.states.iter().map(|x| x[1]).collect()).into_any()
+        arr1(py, self.speeds.clone()).into_any()
     }
 
-    /// Planned state of charge, k = 0..n (as :attr:`d_m`).
+    /// Planned state of charge, k = 0..n (the OCP model's rollout of the
+    /// planned inputs; as :attr:`d_m`).
     #[getter]
     fn soc<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        arr1(py, self.states.iter().map(|x| x[2]).collect()).into_any()
+        arr1(py, self.soc.clone()).into_any()
     }
 
     /// Front torque to apply now, N·m.
@@ -237,33 +220,22 @@ impl PyPlan {
     }
 }
 
-/// A road for the controller: the route of `road`, or a route with the
-/// given profiles and no signals. The controller reads only the route
-/// (speed limit, grade, signals) of it, never a lead trajectory.
+/// The controller's road: the route of `road` (its signals, speed limit
+/// and grade), or the given profiles and no signals.
 fn road_arg(
     road: Option<&Bound<'_, PyScenario>>,
     speed_limit: Option<&Bound<'_, PyAny>>,
     grade: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Scenario> {
+) -> PyResult<Road> {
     if let Some(r) = road {
         if speed_limit.is_some_and(|s| !s.is_none()) || grade.is_some_and(|g| !g.is_none()) {
             return Err(PyValueError::new_err(
                 "give either road or speed_limit/grade, not both",
             ));
         }
-        // The controller reads the route only: the lead trajectory is
-        // dropped, so that a road with new signals is cheap to copy.
-        let mut sc = (*r.get().sc).clone();
-        sc.lead = dummy_lead();
-        return Ok(sc);
+        return Ok(r.get().sc.road());
     }
-    let sc = Scenario {
-        name: "controller road".into(),
-        description: String::new(),
-        reference_analog: None,
-        metadata: Metadata::default(),
-        lead: dummy_lead(),
-        lead_length_m: 4.8,
+    let road = Road {
         signals: Vec::new(),
         speed_limit: crate::scenario::profile(
             speed_limit,
@@ -272,19 +244,8 @@ fn road_arg(
         )?,
         grade: crate::scenario::profile(grade, "grade", 0.0)?,
     };
-    sc.validate("controller road").py_err()?;
-    Ok(sc)
-}
-
-/// A two-sample standing lead: a road's scenario carries no trajectory.
-fn dummy_lead() -> Vec<LeadSample> {
-    let at = |t| LeadSample {
-        t,
-        d: 0.0,
-        v: 0.0,
-        a: 0.0,
-    };
-    vec![at(0.0), at(0.1)]
+    crate::scenario::check_profiles(&road.speed_limit, &road.grade)?;
+    Ok(road)
 }
 
 fn options_arg(
@@ -424,14 +385,15 @@ struct Ego {
 
 /// Run one update (no GIL).
 fn run_update(
-    st: &mut Owned,
-    b: &Built,
-    road: &Scenario,
+    st: &mut State,
+    car: &ecodrive::Car,
+    road: &Road,
     t: f64,
     ego: Ego,
     pred: &Prediction,
 ) -> PyPlan {
-    let dt = b.cfg.controller.dt_s;
+    let cfg = car.config();
+    let dt = cfg.controller.dt_s;
     let last_now = st.last.as_ref().and_then(|p| p.input_at(t, dt));
     let meas = Measured {
         d_m: ego.d_m,
@@ -444,23 +406,36 @@ fn run_update(
             .t_rear_nm
             .unwrap_or(last_now.map_or(0.0, |u| u.t_rear_nm)),
     };
-    let (plan, record) = st.mpc.update(road, t, &meas, pred);
-    let states = match (&plan.source, &st.mpc.last_instance) {
+    let plan = st.mpc.update(t, &meas, pred, road);
+    let record = st.mpc.last_record().cloned().unwrap_or_else(|| UpdateRecord {
+        t_s: t,
+        status: "no_record".into(),
+        solve_time_s: 0.0,
+        iterations: 0,
+        candidates: 0,
+        pruned: 0,
+        chosen: String::new(),
+        objective: f64::NAN,
+        source: plan.source,
+        hard_gap_infeasible: false,
+    });
+    // The planned SOC: the OCP model's rollout of the chosen plan.
+    let soc = match (&plan.source, st.mpc.last_instance()) {
         (PlanSource::Mpc, Some(inst)) => {
             let u: Vec<[f64; 3]> = plan
                 .inputs
                 .iter()
                 .map(|u| [u.t_front_nm, u.t_rear_nm, u.brake_n])
                 .collect();
-            inst.rollout(&u)
+            inst.rollout(&u).iter().map(|x| x[2]).collect()
         }
         _ => Vec::new(),
     };
     let now = match plan.input_at(t, dt) {
         Some(u) if plan.source != PlanSource::CarFollowing => u,
         _ => car_following_input(
-            &b.cfg,
-            &b.plant,
+            cfg,
+            car.plant(),
             road,
             t,
             meas.d_m,
@@ -474,7 +449,9 @@ fn run_update(
         dt_s: dt,
         source: plan.source,
         inputs: plan.inputs.clone(),
-        states,
+        positions: plan.positions_m.clone(),
+        speeds: plan.speeds_mps.clone(),
+        soc,
         now,
         record,
     };
@@ -598,8 +575,11 @@ impl PyController {
         guard(|| {
             let vehicle = PyVehicle::or_default(vehicle.map(|v| v.get()))?;
             let opts = options_arg(options, kwargs)?;
-            let road = Arc::new(road_arg(road, speed_limit, grade)?);
-            let state = Mutex::new(Owned::new(vehicle.built.clone(), opts.clone()));
+            let road = road_arg(road, speed_limit, grade)?;
+            let state = Mutex::new(State {
+                mpc: Mpc::new(&vehicle.car, opts.clone()),
+                last: None,
+            });
             Ok(Self {
                 vehicle,
                 road,
@@ -644,11 +624,11 @@ impl PyController {
                     "t: expected a finite time, found {t}"
                 )));
             }
-            let b = &self.vehicle.built;
-            let n = b.cfg.horizon_steps();
+            let car = &self.vehicle.car;
+            let n = car.config().horizon_steps();
             let ego = ego_arg(ego_state)?;
             let pred = prediction_arg(lead_prediction, n)?;
-            let road: Option<Scenario> = match signals.filter(|s| !s.is_none()) {
+            let road: Option<Road> = match signals.filter(|s| !s.is_none()) {
                 Some(s) => {
                     let sigs: Vec<Signal> = if let Ok(sc) = s.cast::<PyScenario>() {
                         sc.get().sc.signals.clone()
@@ -656,17 +636,18 @@ impl PyController {
                         from_value(to_value(s, &Loc::Root)?, "signals")?
                     };
                     check_signals(&sigs)?;
-                    let mut r = (*self.road).clone();
-                    r.signals = sigs;
-                    Some(r)
+                    Some(Road {
+                        signals: sigs,
+                        ..self.road.clone()
+                    })
                 }
                 None => None,
             };
-            let road_ref: &Scenario = road.as_ref().unwrap_or(&self.road);
+            let road_ref: &Road = road.as_ref().unwrap_or(&self.road);
             let state = &self.state;
             let plan = detached(py, || {
                 let mut st = state.lock().ok()?;
-                Some(run_update(&mut st, b, road_ref, t, ego, &pred))
+                Some(run_update(&mut st, car, road_ref, t, ego, &pred))
             })?;
             plan.ok_or_else(|| PyValueError::new_err("controller state poisoned by an earlier internal error; create a new Controller"))
         })
@@ -695,20 +676,20 @@ impl PyController {
     /// Steps n of the horizon.
     #[getter]
     fn horizon_steps(&self) -> usize {
-        self.vehicle.built.cfg.horizon_steps()
+        self.vehicle.car.config().horizon_steps()
     }
 
     /// Step of the horizon, s.
     #[getter]
     fn dt_s(&self) -> f64 {
-        self.vehicle.built.cfg.controller.dt_s
+        self.vehicle.car.config().controller.dt_s
     }
 
     fn __repr__(&self) -> String {
         format!(
             "Controller(vehicle={:?}, horizon_steps={}, first_max_iter={}, secondary_max_iter={})",
-            self.vehicle.built.cfg.name,
-            self.vehicle.built.cfg.horizon_steps(),
+            self.vehicle.car.config().name,
+            self.vehicle.car.config().horizon_steps(),
             self.opts.first_max_iter,
             self.opts.secondary_max_iter
         )

@@ -79,6 +79,29 @@ pub fn profile(obj: Option<&Bound<'_, PyAny>>, what: &str, default: f64) -> PyRe
     Ok(RouteProfile { pieces })
 }
 
+/// Check route profiles by the scenario format's rules (`from_m` finite
+/// and strictly increasing, speed limits > 0, |grade| ≤ 0.3 rad).
+pub fn check_profiles(speed_limit: &RouteProfile, grade: &RouteProfile) -> PyResult<()> {
+    let at = |t| LeadSample {
+        t,
+        d: 0.0,
+        v: 0.0,
+        a: 0.0,
+    };
+    let sc = Scenario {
+        name: String::new(),
+        description: String::new(),
+        reference_analog: None,
+        metadata: Metadata::default(),
+        lead: vec![at(0.0), at(0.1)],
+        lead_length_m: 4.8,
+        signals: Vec::new(),
+        speed_limit: speed_limit.clone(),
+        grade: grade.clone(),
+    };
+    sc.validate("road").py_err()
+}
+
 fn profile_dict<'py>(py: Python<'py>, p: &RouteProfile) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item(

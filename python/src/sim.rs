@@ -8,7 +8,7 @@ use crate::scenario::scenario_arg;
 use crate::vehicle::PyVehicle;
 use ecodrive::mpc::noise::{predictor, NoiseConfig};
 use ecodrive::sim::metrics::{summarize, Summary};
-use ecodrive::sim::{run, SimOptions, SimResult, SplitMode};
+use ecodrive::sim::{ClosedLoop, SimOptions, SimResult, SplitMode};
 use pyo3::exceptions::{PyImportError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -176,7 +176,8 @@ pub fn simulate(
             }
         };
         let noise = noise_arg(noise)?;
-        let b = &v.built;
+        let car = &v.car;
+        let cfg = car.config();
         let mut opts = SimOptions {
             split: if planned_split {
                 SplitMode::Planned
@@ -195,13 +196,13 @@ pub fn simulate(
             opts.predictor = Some(predictor(
                 noise,
                 seed,
-                b.cfg.horizon_steps(),
-                b.cfg.controller.dt_s,
+                cfg.horizon_steps(),
+                cfg.controller.dt_s,
             ));
         }
         let (summary, res) = detached(py, || {
-            let res = run(&b.cfg, &b.plant, &b.sur, &sc.sc, &opts);
-            (summarize(&b.cfg, &b.plant, &sc.sc, &res), res)
+            let res = ClosedLoop::new(car, &sc.sc, opts).run();
+            (summarize(cfg, car.plant(), &sc.sc, &res), res)
         })?;
         PySimResult::new(summary, res)
     })

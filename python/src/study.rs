@@ -139,15 +139,15 @@ pub fn baseline<'py>(
                 "cycle_or_arrays: expected a cycle name, a CSV path, a (time_s, speed_mps) pair or a dict",
             ));
         };
-        let b = &v.built;
-        let trace = trace.resample(b.cfg.simulation.plant_dt_s);
+        let car = &v.car;
+        let trace = trace.resample(car.config().simulation.plant_dt_s);
         let r = detached(py, || {
             baseline_report(
-                &b.plant,
+                car.plant(),
                 &trace.name,
                 &trace.speed_mps,
                 trace.dt_s(),
-                b.cfg.simulation.soc0,
+                car.config().simulation.soc0,
             )
         })?;
         to_py(py, &r)
@@ -260,10 +260,10 @@ pub fn _sweep<'py>(
         };
         let done = AtomicUsize::new(0);
         let cb_error: Mutex<Option<PyErr>> = Mutex::new(None);
-        let b = &v.built;
+        let car = &v.car;
         let runs = detached(py, || {
             pool.install(|| {
-                run_specs(&b.cfg, &b.plant, &b.sur, &scenarios, &specs, &opts, &|_r| {
+                run_specs(car, &scenarios, &specs, &opts, &|_r| {
                     let k = done.fetch_add(1, Ordering::SeqCst) + 1;
                     if let Some(cb) = &progress {
                         Python::attach(|py| {

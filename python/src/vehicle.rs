@@ -4,36 +4,12 @@
 use crate::convert::{from_value, to_py, to_value, Loc};
 use crate::errors::{guard, IntoPy};
 use ecodrive::config::VehicleConfig;
-use ecodrive::models::drivetrain::Surrogates;
-use ecodrive::models::Plant;
+use ecodrive::Car;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-
-/// A preset with what is built from it: the plant (motor maps, battery)
-/// and the controller's polynomial surrogates.
-pub struct Built {
-    /// The preset.
-    pub cfg: VehicleConfig,
-    /// The plant models.
-    pub plant: Plant,
-    /// The controller's motor surrogates.
-    pub sur: Surrogates,
-}
-
-impl Built {
-    /// Build the plant and fit the surrogates of `cfg`.
-    pub fn new(cfg: VehicleConfig) -> PyResult<Self> {
-        let plant = Plant::from_config(&cfg).py_err()?;
-        let sur = plant
-            .drivetrain
-            .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
-        Ok(Self { cfg, plant, sur })
-    }
-}
 
 /// A vehicle and controller preset (the TOML of `ecodrive --vehicle FILE`),
 /// with its plant models and motor surrogates built once.
@@ -45,7 +21,8 @@ impl Built {
 #[pyclass(module = "ecodrive", name = "Vehicle", frozen)]
 #[derive(Clone)]
 pub struct PyVehicle {
-    pub built: Arc<Built>,
+    /// The car (a shared handle).
+    pub car: Car,
 }
 
 /// The label naming a preset that came from Python (in error messages).
@@ -56,15 +33,22 @@ fn label_path(label: &str) -> PathBuf {
 }
 
 impl PyVehicle {
-    fn from_cfg(cfg: VehicleConfig) -> PyResult<Self> {
+    fn from_cfg(cfg: VehicleConfig, origin: &Path) -> PyResult<Self> {
         Ok(Self {
-            built: Arc::new(Built::new(cfg)?),
+            car: Car::from_config(cfg, origin).py_err()?,
         })
+    }
+
+    /// The preset.
+    pub fn cfg(&self) -> &VehicleConfig {
+        self.car.config()
     }
 
     /// The default preset (for `None` arguments).
     pub fn default_vehicle() -> PyResult<Self> {
-        Self::from_cfg(VehicleConfig::builtin().py_err()?)
+        Ok(Self {
+            car: Car::defaults().py_err()?,
+        })
     }
 
     /// `vehicle` or the default preset.
@@ -77,7 +61,7 @@ impl PyVehicle {
 
     fn value(&self) -> Value {
         // A struct of numbers, strings and vectors always serializes.
-        serde_json::to_value(&self.built.cfg).unwrap_or(Value::Null)
+        serde_json::to_value(self.cfg()).unwrap_or(Value::Null)
     }
 
     /// A preset from a JSON value of the preset's shape (partial: missing
@@ -85,8 +69,7 @@ impl PyVehicle {
     fn from_json_value(value: Value, label: &str, base_dir: Option<PathBuf>) -> PyResult<Self> {
         let mut cfg: VehicleConfig = from_value(value, &format!("invalid vehicle preset {label}"))?;
         cfg.base_dir = base_dir;
-        cfg.validate(&label_path(label)).py_err()?;
-        Self::from_cfg(cfg)
+        Self::from_cfg(cfg, &label_path(label))
     }
 }
 
@@ -236,18 +219,16 @@ impl PyVehicle {
             } else {
                 None
             };
-            let cfg = match as_text {
-                Some(text) => {
-                    VehicleConfig::from_toml_str(&text, Path::new("<TOML text>")).py_err()?
-                }
+            let car = match as_text {
+                Some(text) => Car::from_toml_str(&text, Path::new("<TOML text>")).py_err()?,
                 None => {
                     let p: PathBuf = path_or_text.extract().map_err(|_| {
                         PyTypeError::new_err("path_or_text: expected a str or os.PathLike")
                     })?;
-                    VehicleConfig::from_file(&p).py_err()?
+                    Car::from_file(&p).py_err()?
                 }
             };
-            Self::from_cfg(cfg)
+            Ok(Self { car })
         })
     }
 
@@ -263,12 +244,12 @@ impl PyVehicle {
     /// ``battery``, ``surrogate``, ``controller``, ``simulation``), SI units
     /// as the field names say.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        guard(|| to_py(py, &self.built.cfg))
+        guard(|| to_py(py, self.cfg()))
     }
 
     /// The preset as TOML text (the format of ``--vehicle FILE``).
     fn to_toml(&self) -> String {
-        self.built.cfg.to_toml()
+        self.cfg().to_toml()
     }
 
     /// A changed copy; ``self`` is not modified.
@@ -305,7 +286,7 @@ impl PyVehicle {
                     }
                 }
             }
-            Self::from_json_value(tree, "(Vehicle.replace)", self.built.cfg.base_dir.clone())
+            Self::from_json_value(tree, "(Vehicle.replace)", self.cfg().base_dir.clone())
         })
     }
 
@@ -329,7 +310,7 @@ impl PyVehicle {
                 "cruise_inputs: expected a speed ≥ 0 and a finite grade, found v_mps = {v_mps}, grade_rad = {grade_rad}"
             )));
         }
-        let p = &self.built.plant;
+        let p = self.car.plant();
         let f = p.vehicle.required_force_n(v_mps, 0.0, grade_rad);
         let s = p.drivetrain.rule_split(v_mps, f);
         Ok((s.t_front_nm, s.t_rear_nm, s.brake_n))
@@ -338,25 +319,25 @@ impl PyVehicle {
     /// The preset's name.
     #[getter]
     fn name(&self) -> String {
-        self.built.cfg.name.clone()
+        self.cfg().name.clone()
     }
 
     /// Vehicle mass, kg.
     #[getter]
     fn mass_kg(&self) -> f64 {
-        self.built.cfg.vehicle.mass_kg
+        self.cfg().vehicle.mass_kg
     }
 
     /// Steps N of the MPC horizon (``controller.horizon_s / controller.dt_s``).
     #[getter]
     fn horizon_steps(&self) -> usize {
-        self.built.cfg.horizon_steps()
+        self.cfg().horizon_steps()
     }
 
     /// Step of the MPC horizon, s (``controller.dt_s``).
     #[getter]
     fn dt_s(&self) -> f64 {
-        self.built.cfg.controller.dt_s
+        self.cfg().controller.dt_s
     }
 
     /// Equal presets describe the same car: every field equal and the motor
@@ -365,11 +346,11 @@ impl PyVehicle {
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other
             .cast::<PyVehicle>()
-            .is_ok_and(|o| same_car(&o.get().built.cfg, &self.built.cfg))
+            .is_ok_and(|o| same_car(&o.get().cfg(), self.cfg()))
     }
 
     fn __repr__(&self) -> String {
-        let c = &self.built.cfg;
+        let c = self.cfg();
         format!(
             "Vehicle(name={:?}, mass_kg={}, front={}×{}, rear={}×{}, battery={} A·h)",
             c.name,
