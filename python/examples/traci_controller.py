@@ -180,9 +180,9 @@ def main() -> int:
             # command the planned speed of the next step
             if plan.v_mps.size > k_plan + 1:
                 v_cmd = float(plan.v_mps[k_plan + 1])
-            else:  # car-following fallback: accelerate as the law says
-                f = plan.t_front_now + plan.t_rear_now
-                v_cmd = max(0.0, v + dt * (f * car.get("ratio_per_m") - plan.brake_now) / car.mass_kg)
+            else:  # a fallback plan (inputs only): the speed its inputs give
+                tf, tr, fb = plan.input_at(now) or (plan.t_front_now, plan.t_rear_now, plan.brake_now)
+                v_cmd = max(0.0, v + dt * ((tf + tr) * car.get("ratio_per_m") - fb) / car.mass_kg)
             traci.vehicle.setSpeed("ego", v_cmd)
     finally:
         traci.close()
