@@ -3,9 +3,11 @@ against the Rust call they wrap, measured in the same process and run.
 
 For each call the wall time around the Python call (time.perf_counter) is
 compared with the time the Rust side measured for its own work
-(Plan.solve_time_s: all candidate solves of Mpc::update; OcpSolution.
-solve_time_s: solve_instance). The difference is what the binding adds:
-argument conversion, the GIL release, building the Python result objects.
+(Plan.update_time_s: the library's Controller::update call, timed in the
+binding around it; OcpSolution.solve_time_s: solve_instance). The
+difference is what the binding adds: argument conversion, the GIL release
+and reacquisition, building the Python result objects (and for solve_ocp
+reading and validating the instance, which the CLI does too).
 
     python python/bench/overhead.py [--updates 150] [--repeats 5]
 
@@ -53,7 +55,7 @@ def controller_bench(updates, read_arrays):
         w = time.perf_counter() - t0
         if i > 0:  # warm updates only
             wall.append(w)
-            rust.append(plan.solve_time_s)
+            rust.append(plan.update_time_s)
         ego = {"d_m": plan.d_m[k], "v_mps": plan.v_mps[k], "soc": plan.soc[k],
                "t_front_nm": plan.t_front_nm[k - 1], "t_rear_nm": plan.t_rear_nm[k - 1]}
     over = [w - r for w, r in zip(wall, rust)]
@@ -82,7 +84,7 @@ def main():
     for read in (False, True):
         w, r, o = controller_bench(a.updates, read)
         label = "update() + 6 plan arrays read" if read else "update()"
-        print(f"Controller.{label:30s} warm median: Python call {1e6 * w:8.1f} µs, Rust Mpc::update "
+        print(f"Controller.{label:30s} warm median: Python call {1e6 * w:8.1f} µs, Rust Controller::update "
               f"{1e6 * r:8.1f} µs, overhead {1e6 * o:6.1f} µs ({100 * o / r:.2f} % of the update)")
     for as_dict in (False, True):
         w, r, o, rel = ocp_bench(a.repeats, as_dict)

@@ -69,6 +69,7 @@ pub struct PyPlan {
     soc: Vec<f64>,
     now: PlantInput,
     record: UpdateRecord,
+    update_time_s: f64,
 }
 
 fn source_str(s: PlanSource) -> &'static str {
@@ -186,6 +187,14 @@ impl PyPlan {
     #[getter]
     fn solve_time_s(&self) -> f64 {
         self.record.solve_time_s
+    }
+
+    /// Wall time of the library's ``Controller::update`` call itself, s
+    /// (measured in Rust around it: the Python call's time minus this is
+    /// what the binding adds).
+    #[getter]
+    fn update_time_s(&self) -> f64 {
+        self.update_time_s
     }
 
     /// Objective of the chosen plan (NaN after a fallback).
@@ -406,19 +415,25 @@ fn run_update(
             .t_rear_nm
             .unwrap_or(last_now.map_or(0.0, |u| u.t_rear_nm)),
     };
+    let started = std::time::Instant::now();
     let plan = st.mpc.update(t, &meas, pred, road);
-    let record = st.mpc.last_record().cloned().unwrap_or_else(|| UpdateRecord {
-        t_s: t,
-        status: "no_record".into(),
-        solve_time_s: 0.0,
-        iterations: 0,
-        candidates: 0,
-        pruned: 0,
-        chosen: String::new(),
-        objective: f64::NAN,
-        source: plan.source,
-        hard_gap_infeasible: false,
-    });
+    let update_time_s = started.elapsed().as_secs_f64();
+    let record = st
+        .mpc
+        .last_record()
+        .cloned()
+        .unwrap_or_else(|| UpdateRecord {
+            t_s: t,
+            status: "no_record".into(),
+            solve_time_s: 0.0,
+            iterations: 0,
+            candidates: 0,
+            pruned: 0,
+            chosen: String::new(),
+            objective: f64::NAN,
+            source: plan.source,
+            hard_gap_infeasible: false,
+        });
     // The planned SOC: the OCP model's rollout of the chosen plan.
     let soc = match (&plan.source, st.mpc.last_instance()) {
         (PlanSource::Mpc, Some(inst)) => {
@@ -454,6 +469,7 @@ fn run_update(
         soc,
         now,
         record,
+        update_time_s,
     };
     st.last = Some(plan);
     out
