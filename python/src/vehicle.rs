@@ -346,7 +346,7 @@ impl PyVehicle {
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         other
             .cast::<PyVehicle>()
-            .is_ok_and(|o| same_car(&o.get().cfg(), self.cfg()))
+            .is_ok_and(|o| same_car(o.get().cfg(), self.cfg()))
     }
 
     fn __repr__(&self) -> String {
