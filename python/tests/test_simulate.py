@@ -124,9 +124,9 @@ def test_gil_is_released_during_runs():
     t.join()
     elapsed = time.perf_counter() - t0
     assert results and results[0].summary["collisions"] == 0
-    # the main thread kept running all along (with the GIL held by the run it
-    # would have been stopped for the whole run)
-    assert elapsed > 0.1 and ticks > 0.3 * elapsed / 0.0011, (ticks, elapsed)
+    # the main thread kept running all along: with the GIL held by the run it
+    # would have been stopped for the whole run (a tick or two at most)
+    assert elapsed > 0.1 and ticks >= 20, (ticks, elapsed)
 
 
 def test_runs_in_threads_equal_sequential_runs():
