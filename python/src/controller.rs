@@ -66,7 +66,8 @@ pub struct PyPlan {
     inputs: Vec<PlantInput>,
     positions: Vec<f64>,
     speeds: Vec<f64>,
-    soc: Vec<f64>,
+    /// The chosen candidate's OCP (source `mpc` only).
+    instance: Option<ecodrive::ocp::OcpInstance>,
     now: PlantInput,
     record: UpdateRecord,
     update_time_s: f64,
@@ -137,7 +138,18 @@ impl PyPlan {
     /// planned inputs; as :attr:`d_m`).
     #[getter]
     fn soc<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        arr1(py, self.soc.clone()).into_any()
+        let soc = match &self.instance {
+            Some(inst) => {
+                let u: Vec<[f64; 3]> = self
+                    .inputs
+                    .iter()
+                    .map(|u| [u.t_front_nm, u.t_rear_nm, u.brake_n])
+                    .collect();
+                inst.rollout(&u).iter().map(|x| x[2]).collect()
+            }
+            None => Vec::new(),
+        };
+        arr1(py, soc).into_any()
     }
 
     /// Front torque to apply now, N·m.
@@ -434,17 +446,10 @@ fn run_update(
             source: plan.source,
             hard_gap_infeasible: false,
         });
-    // The planned SOC: the OCP model's rollout of the chosen plan.
-    let soc = match (&plan.source, st.mpc.last_instance()) {
-        (PlanSource::Mpc, Some(inst)) => {
-            let u: Vec<[f64; 3]> = plan
-                .inputs
-                .iter()
-                .map(|u| [u.t_front_nm, u.t_rear_nm, u.brake_n])
-                .collect();
-            inst.rollout(&u).iter().map(|x| x[2]).collect()
-        }
-        _ => Vec::new(),
+    // The chosen plan's OCP, for its planned SOC (rolled out on access).
+    let instance = match plan.source {
+        PlanSource::Mpc => st.mpc.last_instance().cloned(),
+        _ => None,
     };
     let now = match plan.input_at(t, dt) {
         Some(u) if plan.source != PlanSource::CarFollowing => u,
@@ -466,7 +471,7 @@ fn run_update(
         inputs: plan.inputs.clone(),
         positions: plan.positions_m.clone(),
         speeds: plan.speeds_mps.clone(),
-        soc,
+        instance,
         now,
         record,
         update_time_s,
