@@ -235,9 +235,8 @@ impl Default for MpcOptions {
                 },
                 relaxed_tol: Some(1e-2),
                 phase_push_to_centre: true,
-                // Measured on analog-11084: 18 of 158 warm refinement trials
-                // improved J, by at most 4.4e-7·|J|, and R_SOC did not move
-                // in the fourth decimal without them (docs/CONTROLLER.md).
+                // Refinement rounds after a warm solve buy nothing a
+                // 1 s re-plan would keep (docs/CONTROLLER.md, tuning log).
                 warm_refine_rounds: 0,
                 ..SolveOptions::default()
             },
@@ -621,14 +620,14 @@ impl Mpc {
                         .traj
                         .u
                         .iter()
-                        .map(|u| PlantInput {
-                            t_front_nm: u[0],
-                            t_rear_nm: u[1],
-                            brake_n: u[2],
+                        .map(|&[t_front_nm, t_rear_nm, brake_n]| PlantInput {
+                            t_front_nm,
+                            t_rear_nm,
+                            brake_n,
                         })
                         .collect(),
-                    positions_m: result.traj.x.iter().map(|s| s[0]).collect(),
-                    speeds_mps: result.traj.x.iter().map(|s| s[1]).collect(),
+                    positions_m: result.traj.x.iter().map(|&[d, _, _]| d).collect(),
+                    speeds_mps: result.traj.x.iter().map(|&[_, v, _]| v).collect(),
                     source: PlanSource::Mpc,
                 };
                 self.warm = Some(result.primal_dual.clone());

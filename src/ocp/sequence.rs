@@ -43,6 +43,8 @@ pub struct SequenceStats {
     pub iterations: Vec<usize>,
     /// Interior-point solves (phases) per update.
     pub phases: Vec<usize>,
+    /// Objective per update.
+    pub objectives: Vec<f64>,
     /// Solves that did not reach optimal/acceptable or violate > 1e-6.
     pub failures: usize,
     /// Largest max-violation seen.
@@ -83,13 +85,13 @@ pub fn run_sequence(
         inst.lead.d = ld[s0..s0 + n + 1].to_vec();
         inst.lead.v = lv[s0..s0 + n + 1].to_vec();
         if let Some(p) = &prev {
-            let x = p.traj.x[shift_steps];
-            let u = p.traj.u[shift_steps - 1];
-            inst.initial.d = x[0];
-            inst.initial.v = x[1].max(0.0);
-            inst.initial.soc = x[2];
-            inst.initial.t_front = u[0];
-            inst.initial.t_rear = u[1];
+            let [d, v, soc] = p.traj.x[shift_steps];
+            let [t_front, t_rear, _] = p.traj.u[shift_steps - 1];
+            inst.initial.d = d;
+            inst.initial.v = v.max(0.0);
+            inst.initial.soc = soc;
+            inst.initial.t_front = t_front;
+            inst.initial.t_rear = t_rear;
         }
         let warm_pd = if warm {
             prev.as_ref()
@@ -98,24 +100,15 @@ pub fn run_sequence(
             None
         };
         let r = solve_instance_with(&mut ws, &inst, opts, warm_pd.as_ref());
-        if std::env::var_os("ECODRIVE_SEQ_TRACE").is_some() {
-            eprintln!(
-                "update {up}: {} it {} phases {} {:.2} ms J {:.3}",
-                r.status.as_str(),
-                r.iterations,
-                r.phases,
-                r.solve_time_s * 1e3,
-                r.objective
-            );
-        }
         stats.times.push(r.solve_time_s);
+        stats.objectives.push(r.objective);
         stats.iterations.push(r.iterations);
         stats.phases.push(r.phases);
         if !r.status.is_success() || r.max_violation > 1e-6 {
             stats.failures += 1;
         }
         stats.worst_violation = stats.worst_violation.max(r.max_violation);
-        if r.traj.u.iter().any(|u| u[0] * u[1] < -1e-6) {
+        if r.traj.u.iter().any(|&[tf, tr, _]| tf * tr < -1e-6) {
             stats.same_sign_violations += 1;
         }
         prev = Some(r);
