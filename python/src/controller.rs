@@ -318,6 +318,7 @@ fn positive(v: &Bound<'_, PyAny>, key: &str) -> PyResult<usize> {
 fn ego_arg(obj: &Bound<'_, PyAny>) -> PyResult<Ego> {
     let (mut tf, mut tr) = (None, None);
     let (d, v, soc);
+    let mut temp = None;
     if let Ok(dict) = obj.cast::<PyDict>() {
         let get = |k: &str| -> PyResult<Option<f64>> {
             match dict.get_item(k)? {
@@ -330,7 +331,7 @@ fn ego_arg(obj: &Bound<'_, PyAny>) -> PyResult<Ego> {
         let need = |k: &str| -> PyResult<f64> {
             get(k)?.ok_or_else(|| {
                 PyValueError::new_err(format!(
-                    "ego_state: missing key {k:?} (expected d_m, v_mps, soc and optionally t_front_nm, t_rear_nm)"
+                    "ego_state: missing key {k:?} (expected d_m, v_mps, soc and optionally t_front_nm, t_rear_nm, temp_c)"
                 ))
             })
         };
@@ -339,6 +340,7 @@ fn ego_arg(obj: &Bound<'_, PyAny>) -> PyResult<Ego> {
         soc = need("soc")?;
         tf = get("t_front_nm")?;
         tr = get("t_rear_nm")?;
+        temp = get("temp_c")?;
     } else if let Ok(t) = obj.cast::<PyTuple>() {
         let vals: Vec<f64> = t
             .extract()
@@ -358,7 +360,7 @@ fn ego_arg(obj: &Bound<'_, PyAny>) -> PyResult<Ego> {
         }
     } else {
         return Err(PyTypeError::new_err(
-            "ego_state: expected a dict with d_m, v_mps, soc (and optionally t_front_nm, t_rear_nm) or a tuple",
+            "ego_state: expected a dict with d_m, v_mps, soc (and optionally t_front_nm, t_rear_nm, temp_c) or a tuple",
         ));
     }
     for (k, x) in [
@@ -367,6 +369,7 @@ fn ego_arg(obj: &Bound<'_, PyAny>) -> PyResult<Ego> {
         ("soc", soc),
         ("t_front_nm", tf.unwrap_or(0.0)),
         ("t_rear_nm", tr.unwrap_or(0.0)),
+        ("temp_c", temp.unwrap_or(25.0)),
     ] {
         if !x.is_finite() {
             return Err(PyValueError::new_err(format!(
@@ -390,6 +393,7 @@ fn ego_arg(obj: &Bound<'_, PyAny>) -> PyResult<Ego> {
         soc,
         t_front_nm: tf,
         t_rear_nm: tr,
+        temp_c: temp,
     })
 }
 
@@ -402,6 +406,8 @@ struct Ego {
     soc: f64,
     t_front_nm: Option<f64>,
     t_rear_nm: Option<f64>,
+    /// Pack temperature, °C (default: the car's initial pack temperature).
+    temp_c: Option<f64>,
 }
 
 /// Run one update (no GIL).
@@ -426,6 +432,9 @@ fn run_update(
         t_rear_nm: ego
             .t_rear_nm
             .unwrap_or(last_now.map_or(0.0, |u| u.t_rear_nm)),
+        temp_c: ego
+            .temp_c
+            .unwrap_or_else(|| car.plant().initial_temperature_c()),
     };
     let started = std::time::Instant::now();
     let plan = st.mpc.update(t, &meas, pred, road);
