@@ -33,10 +33,12 @@
 //!   metrics.
 //! - [`study`] — batches of runs (reproduction of the reference, sweeps).
 //! - [`report`] — figures.
+//! - [`cosim`] — live co-simulation in SUMO over TraCI.
 #![warn(missing_docs)]
 
 pub mod baseline;
 pub mod config;
+pub mod cosim;
 pub mod cycles;
 pub mod error;
 pub mod maps;

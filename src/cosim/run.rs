@@ -1,0 +1,1411 @@
+//! The co-simulation loop.
+//!
+//! Every 0.1 s SUMO step:
+//!
+//! 1. SUMO advances; ecodrive reads the step's departures, arrivals,
+//!    collisions, teleports and emergency brakings, and every vehicle's
+//!    speed, slope, odometer, edge and lane position (one batched query).
+//! 2. A departing vehicle is *controlled* if it is named by `ego`, or if it
+//!    matches `controlled_type` and its seeded draw falls below
+//!    `penetration` (the draw hashes the seed and the vehicle id, so the
+//!    same vehicles are chosen whatever the order of departures, and a
+//!    larger share controls a superset). A controlled car gets speed mode 0
+//!    (SUMO's car-following, right-of-way and signal checks off; its lane
+//!    changes stay SUMO's) and from then on moves on ecodrive's plant.
+//! 3. For each controlled car, at every MPC update (on the 1 s grid of
+//!    simulation time, at its departure and after a safety release) the
+//!    controller gets everything from SUMO: its leader (`getLeader`, which
+//!    may change or vanish), the signals ahead on its route (`getNextTLS`,
+//!    each link's state timeline from the program: [`super::signals`]), the
+//!    speed limits of its lane and the next edges of its route, the slope
+//!    at its position (held over the horizon). The predictor predicts the
+//!    leader. Updates of different cars run in parallel (rayon); each car
+//!    only reads its own data, so the result does not depend on the
+//!    thread count.
+//! 4. Each controlled car's plant steps with the planned inputs (or the
+//!    fallback car-following law, or the safety layer's braking:
+//!    [`crate::sim::safety_triggered`]), and SUMO gets the plant's speed at
+//!    the start of the step (`setSpeed`): with SUMO's Euler update
+//!    (`x += v·dt` with the new speed) and the plant's
+//!    (`d += v·dt` with the old speed) both positions stay equal.
+//!
+//! With `control = false` the same vehicles are selected but stay on
+//! SUMO's model: the baseline run.
+
+use super::predict::{self, LeadNow, PredictorKind};
+use super::signals::{is_fixed_time, link_state, link_timeline};
+use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
+use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
+use super::CosimError;
+use crate::config::VehicleConfig;
+use crate::models::drivetrain::Surrogates;
+use crate::models::{Plant, PlantInput, PlantState};
+use crate::mpc::build::Measured;
+use crate::mpc::fallback::car_following_input;
+use crate::mpc::prediction::Prediction;
+use crate::mpc::{Mpc, MpcOptions, Plan, PlanSource, UpdateRecord};
+use crate::scenario::{
+    LeadSample, Metadata, RouteProfile, Scenario, Signal, SignalState,
+};
+use crate::sim::safety_triggered;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Options of a co-simulation run.
+#[derive(Clone)]
+pub struct CosimOptions {
+    /// The `sumo` binary ([`super::find_sumo`]).
+    pub sumo_binary: PathBuf,
+    /// SUMO inputs.
+    pub inputs: SumoInputs,
+    /// SUMO's seed and the seed of the controlled-vehicle draw.
+    pub seed: u64,
+    /// Simulation end, s (SUMO time); the run also ends when no vehicle
+    /// is left or expected.
+    pub until_s: f64,
+    /// Vehicles controlled by id.
+    pub ego: Vec<String>,
+    /// Share of the matching vehicles controlled, in [0, 1].
+    pub penetration: f64,
+    /// Vehicle type id or vehicle class that `penetration` draws from
+    /// (default: vClass `passenger`).
+    pub controlled_type: Option<String>,
+    /// Lead predictor.
+    pub predictor: PredictorKind,
+    /// Drive the selected cars with ecodrive (false: baseline run).
+    pub control: bool,
+    /// Safety layer on.
+    pub safety: bool,
+    /// Deceleration of a safety intervention, m/s² (positive).
+    pub emergency_decel_mps2: f64,
+    /// Controller options.
+    pub mpc: MpcOptions,
+    /// Directory for SUMO's log and the oracle's state file.
+    pub work_dir: PathBuf,
+    /// Look-ahead of `getLeader`, m.
+    pub leader_look_ahead_m: f64,
+}
+
+impl CosimOptions {
+    /// Defaults for `inputs` with SUMO at `sumo_binary`.
+    pub fn new(sumo_binary: PathBuf, inputs: SumoInputs, work_dir: PathBuf) -> Self {
+        Self {
+            sumo_binary,
+            inputs,
+            seed: 1,
+            until_s: 3600.0,
+            ego: Vec::new(),
+            penetration: 0.0,
+            controlled_type: None,
+            predictor: PredictorKind::ConstantAccel,
+            control: true,
+            safety: true,
+            emergency_decel_mps2: 6.0,
+            mpc: MpcOptions::default(),
+            work_dir,
+            leader_look_ahead_m: 250.0,
+        }
+    }
+}
+
+/// One SUMO step of a vehicle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Speed, m/s.
+    pub v_mps: f64,
+    /// Odometer, m.
+    pub odo_m: f64,
+    /// Slope at the vehicle, rad.
+    pub slope_rad: f32,
+    /// Position on the lane, m.
+    pub lane_pos_m: f32,
+    /// Index of the edge in [`CosimResult::edges`].
+    pub edge: u32,
+}
+
+/// A vehicle's trip as SUMO ran it.
+#[derive(Debug, Clone)]
+pub struct VehicleTrace {
+    /// Vehicle id.
+    pub id: String,
+    /// Vehicle type id.
+    pub vtype: String,
+    /// Vehicle class.
+    pub vclass: String,
+    /// Length, m.
+    pub length_m: f64,
+    /// Departure, s.
+    pub depart_s: f64,
+    /// Arrival, s (None: still driving at the end of the run).
+    pub arrive_s: Option<f64>,
+    /// Selected for control (driven by ecodrive when the run controls).
+    pub selected: bool,
+    /// Samples at depart_s, depart_s + dt, …
+    pub samples: Vec<Sample>,
+    /// Vehicles seen as this vehicle's leader (sampled every second).
+    pub leaders: BTreeSet<String>,
+    /// Collision episodes SUMO reported for this vehicle.
+    pub collisions: usize,
+    /// Teleports SUMO started for this vehicle.
+    pub teleports: usize,
+    /// Emergency-braking episodes (SUMO: braking beyond its decel).
+    pub emergency_brakes: usize,
+}
+
+/// One plant step of a controlled car.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CarStep {
+    /// Time at the start of the step, s.
+    pub t_s: f64,
+    /// Odometer (plant), m.
+    pub d_m: f64,
+    /// Speed (plant), m/s.
+    pub v_mps: f64,
+    /// State of charge.
+    pub soc: f64,
+    /// Battery power, W.
+    pub p_bat_w: f64,
+    /// Bumper gap to the leader, m (NaN: none within the look-ahead).
+    pub gap_m: f64,
+    /// Leader speed, m/s (NaN: none).
+    pub lead_v_mps: f64,
+    /// The safety layer braked.
+    pub safety: bool,
+    /// Source of the inputs.
+    pub source: PlanSource,
+}
+
+/// A prediction made at an update, kept to measure its error.
+#[derive(Debug, Clone)]
+pub struct PredictionRecord {
+    /// Update time, s.
+    pub t_s: f64,
+    /// The lead predicted (None: no vehicle ahead, virtual lead).
+    pub lead: Option<String>,
+    /// Predicted rear bumper, k = 0..n, m (controlled car's axis).
+    pub rear_m: Vec<f64>,
+    /// Wall time of producing the prediction, s.
+    pub cost_s: f64,
+}
+
+/// A predicted next change of the controlled car's first signal.
+#[derive(Debug, Clone, Serialize)]
+pub struct SignalPrediction {
+    /// Update time, s.
+    pub t_s: f64,
+    /// Traffic light.
+    pub tls: String,
+    /// Link index.
+    pub link: usize,
+    /// Fixed-time program (else actuated or other).
+    pub fixed_time: bool,
+    /// Predicted time of the link's next state change, s.
+    pub predicted_s: f64,
+    /// Time it happened (None: not within the run).
+    pub actual_s: Option<f64>,
+}
+
+/// A controlled car's run.
+#[derive(Debug, Clone)]
+pub struct ControlledTrace {
+    /// Vehicle id.
+    pub id: String,
+    /// Plant steps.
+    pub steps: Vec<CarStep>,
+    /// MPC updates.
+    pub updates: Vec<UpdateRecord>,
+    /// Predictions of the lead.
+    pub predictions: Vec<PredictionRecord>,
+    /// Signal predictions.
+    pub signal_predictions: Vec<SignalPrediction>,
+    /// Stop-line crossings on red.
+    pub red_crossings: usize,
+    /// Stop-line crossings on yellow.
+    pub yellow_crossings: usize,
+    /// Safety interventions (episodes).
+    pub safety_events: usize,
+    /// Safety steps.
+    pub safety_steps: usize,
+    /// Leader changes seen at updates (a different vehicle, or none).
+    pub leader_changes: usize,
+    /// Distinct leaders seen at updates.
+    pub leaders: Vec<String>,
+    /// Largest |SUMO odometer − plant position| seen, m.
+    pub max_sync_error_m: f64,
+    /// Steps in which SUMO did not have the car on the network (teleport).
+    pub missing_steps: usize,
+}
+
+/// What a run produced.
+#[derive(Debug, Clone)]
+pub struct CosimResult {
+    /// SUMO's version string.
+    pub sumo_version: String,
+    /// Simulation step, s.
+    pub dt_s: f64,
+    /// First simulation time, s.
+    pub begin_s: f64,
+    /// Last simulation time, s.
+    pub end_s: f64,
+    /// Every vehicle that departed, by id.
+    pub vehicles: BTreeMap<String, VehicleTrace>,
+    /// Controlled cars (empty in a baseline run), by id.
+    pub controlled: BTreeMap<String, ControlledTrace>,
+    /// Edge ids (indexed by [`Sample::edge`]).
+    pub edges: Vec<String>,
+    /// Collision events (new colliding vehicles per step, in pairs).
+    pub collisions: usize,
+    /// Teleports.
+    pub teleports: usize,
+    /// Emergency-braking episodes.
+    pub emergency_brakes: usize,
+    /// Wall time of the run, s.
+    pub wall_s: f64,
+    /// Wall time spent in TraCI round trips and SUMO steps, s.
+    pub traci_s: f64,
+    /// Wall time of the MPC updates, s.
+    pub mpc_s: f64,
+    /// Wall time of the oracle's look-aheads, s.
+    pub oracle_s: f64,
+    /// SUMO steps (look-ahead steps not included).
+    pub steps: usize,
+    /// TraCI round trips.
+    pub round_trips: u64,
+}
+
+/// The seeded draw of `id`: uniform in [0, 1), a function of (seed, id)
+/// only (FNV-1a then a SplitMix64 finaliser).
+pub fn selection_draw(seed: u64, vehicle: &str) -> f64 {
+    let mut h: u64 = 0xcbf29ce484222325 ^ seed.wrapping_mul(0x9E3779B97F4A7C15);
+    for b in vehicle.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x100000001b3);
+    }
+    h = (h ^ (h >> 30)).wrapping_mul(0xbf58476d1ce4e5b9);
+    h = (h ^ (h >> 27)).wrapping_mul(0x94d049bb133111eb);
+    h ^= h >> 31;
+    (h >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// A controlled car's controller state.
+struct Car<'a> {
+    id: String,
+    mpc: Mpc<'a>,
+    x: PlantState,
+    plan: Option<Plan>,
+    tf_fb: f64,
+    tr_fb: f64,
+    in_safety: bool,
+    force_update: bool,
+    sc: Scenario,
+    min_gap_m: f64,
+    last_leader: Option<String>,
+    trace: ControlledTrace,
+    /// This step's observation.
+    obs: Option<CarObs>,
+    /// Prediction for this step's update.
+    pred: Option<(Prediction, Option<String>, f64)>,
+}
+
+/// What SUMO says about a controlled car at a step.
+#[derive(Debug, Clone)]
+struct CarObs {
+    odo_m: f64,
+    slope_rad: f64,
+    allowed_mps: f64,
+    leader: Option<(String, f64)>,
+    tls: Vec<NextTls>,
+}
+
+/// Leader data at a step.
+#[derive(Debug, Clone, Default)]
+struct LeadObs {
+    v_mps: f64,
+    a_mps2: f64,
+    length_m: f64,
+    allowed_mps: f64,
+    own_leader: Option<(String, f64)>,
+    min_gap_m: f64,
+    tls: Vec<NextTls>,
+}
+
+/// A traffic light's program and its state now.
+#[derive(Debug, Clone)]
+struct TlsNow {
+    logic: Logic,
+    phase: usize,
+    next_switch_s: f64,
+    state: String,
+}
+
+fn dummy_lead() -> Vec<LeadSample> {
+    vec![
+        LeadSample {
+            t: 0.0,
+            d: 0.0,
+            v: 0.0,
+            a: 0.0,
+        },
+        LeadSample {
+            t: 0.1,
+            d: 0.0,
+            v: 0.0,
+            a: 0.0,
+        },
+    ]
+}
+
+struct Ctx<'c> {
+    sumo: Sumo,
+    traci_s: f64,
+    t: f64,
+    tls_cache: HashMap<String, Logic>,
+    lane_cache: HashMap<String, (f64, f64)>,
+    _cfg: &'c VehicleConfig,
+}
+
+impl Ctx<'_> {
+    fn run(&mut self, b: &Batch) -> Result<Answers, CosimError> {
+        let t0 = Instant::now();
+        let r = self.sumo.conn.run(b).map_err(|e| traci_err(self.t, e));
+        self.traci_s += t0.elapsed().as_secs_f64();
+        r
+    }
+    fn conn(&mut self) -> &mut Connection {
+        &mut self.sumo.conn
+    }
+    fn err(&self, e: super::traci::TraciError) -> CosimError {
+        traci_err(self.t, e)
+    }
+
+    /// Lane (max speed, length), cached.
+    fn lane(&mut self, lane: &str) -> Result<(f64, f64), CosimError> {
+        if let Some(v) = self.lane_cache.get(lane) {
+            return Ok(*v);
+        }
+        let mut b = Batch::new();
+        b.get(id::GET_LANE, id::VAR_MAXSPEED, lane, None);
+        b.get(id::GET_LANE, id::VAR_LENGTH, lane, None);
+        let a = self.run(&b)?;
+        let v = (
+            a.f64(0).map_err(|e| self.err(e))?,
+            a.f64(1).map_err(|e| self.err(e))?,
+        );
+        self.lane_cache.insert(lane.to_string(), v);
+        Ok(v)
+    }
+
+    /// States of the traffic lights `ids` now (programs cached by id and
+    /// program id).
+    fn tls_now(&mut self, ids: &BTreeSet<String>) -> Result<HashMap<String, TlsNow>, CosimError> {
+        let mut b = Batch::new();
+        for t in ids {
+            b.get(id::GET_TL, id::TL_RED_YELLOW_GREEN_STATE, t, None);
+            b.get(id::GET_TL, id::TL_CURRENT_PHASE, t, None);
+            b.get(id::GET_TL, id::TL_NEXT_SWITCH, t, None);
+            b.get(id::GET_TL, id::TL_CURRENT_PROGRAM, t, None);
+        }
+        let a = self.run(&b)?;
+        let mut out = HashMap::new();
+        for (i, t) in ids.iter().enumerate() {
+            let e = |x| traci_err(self.t, x);
+            let state = a.string(4 * i).map_err(e)?;
+            let phase = a.i32(4 * i + 1).map_err(e)?.max(0) as usize;
+            let next_switch_s = a.f64(4 * i + 2).map_err(e)?;
+            let program = a.string(4 * i + 3).map_err(e)?;
+            let cached = self
+                .tls_cache
+                .get(t)
+                .filter(|l| l.program_id == program)
+                .cloned();
+            let logic = match cached {
+                Some(l) => l,
+                None => {
+                    let t0 = Instant::now();
+                    let logics = self.conn().tls_programs(t).map_err(|x| traci_err(0.0, x))?;
+                    self.traci_s += t0.elapsed().as_secs_f64();
+                    let l = logics
+                        .into_iter()
+                        .find(|l| l.program_id == program)
+                        .ok_or_else(|| CosimError::Input {
+                            file: format!("traffic light {t}"),
+                            message: format!("current program `{program}` not among its programs"),
+                        })?;
+                    self.tls_cache.insert(t.clone(), l.clone());
+                    l
+                }
+            };
+            out.insert(
+                t.clone(),
+                TlsNow {
+                    logic,
+                    phase,
+                    next_switch_s,
+                    state,
+                },
+            );
+        }
+        Ok(out)
+    }
+}
+
+/// Signals of a next-TLS list: stop lines at `front_m + distance` on the
+/// controlled car's axis, timelines from `t_s` to `until_s`.
+fn signals_of(
+    tls: &[NextTls],
+    now: &HashMap<String, TlsNow>,
+    front_m: f64,
+    t_s: f64,
+    until_s: f64,
+    max_dist_m: f64,
+) -> Vec<Signal> {
+    let mut out = Vec::new();
+    for n in tls.iter().filter(|n| n.distance_m <= max_dist_m) {
+        let Some(s) = now.get(&n.tls_id) else { continue };
+        let Some(intervals) =
+            link_timeline(&s.logic, s.phase, s.next_switch_s, n.link_index, t_s, until_s)
+        else {
+            continue;
+        };
+        out.push(Signal {
+            id: format!("{}:{}", n.tls_id, n.link_index),
+            stop_line_m: front_m + n.distance_m.max(0.0),
+            intervals,
+        });
+    }
+    out
+}
+
+fn decode_tls(a: &Answers, i: usize) -> Result<Vec<NextTls>, super::traci::TraciError> {
+    super::traci::decode_next_tls(&mut a.value(i))
+}
+
+fn decode_leader(a: &Answers, i: usize) -> Result<Option<(String, f64)>, super::traci::TraciError> {
+    super::traci::decode_leader(&mut a.value(i))
+}
+
+fn leader_param(look: f64) -> Writer {
+    let mut w = Writer::default();
+    w.typed_f64(look);
+    w
+}
+
+/// The speed of a plan's trajectory from `x` (the plant stepped with its
+/// inputs; past the plan's end, or without one, the speed is held).
+fn plan_speeds(plant: &Plant, x: &PlantState, plan: Option<&Plan>, grade: f64, n: usize, dt: f64) -> Vec<f64> {
+    let mut s = *x;
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        out.push(s.v_mps);
+        let u = plan.and_then(|p| p.input_at(x.t_s + k as f64 * dt, dt));
+        match u {
+            Some(u) => s = plant.step(&s, &u, grade, dt).next,
+            None => s.d_m += dt * s.v_mps,
+        }
+    }
+    out
+}
+
+/// Run a co-simulation.
+pub fn run(
+    cfg: &VehicleConfig,
+    plant: &Plant,
+    sur: &Surrogates,
+    opts: &CosimOptions,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<CosimResult, CosimError> {
+    let wall0 = Instant::now();
+    let c = &cfg.controller;
+    let dt = c.dt_s;
+    if (cfg.simulation.plant_dt_s - dt).abs() > 1e-12 {
+        return Err(CosimError::Input {
+            file: "vehicle preset".into(),
+            message: format!(
+                "simulation.plant_dt_s ({}) must equal controller.dt_s ({}): SUMO steps at the controller's step",
+                cfg.simulation.plant_dt_s, dt
+            ),
+        });
+    }
+    if !(0.0..=1.0).contains(&opts.penetration) {
+        return Err(CosimError::Input {
+            file: "--penetration".into(),
+            message: format!("expected a share in [0, 1], found {}", opts.penetration),
+        });
+    }
+    let n = cfg.horizon_steps();
+    std::fs::create_dir_all(&opts.work_dir).map_err(|e| CosimError::Input {
+        file: opts.work_dir.display().to_string(),
+        message: format!("cannot create the work directory: {e}"),
+    })?;
+    let oracle = opts.control && opts.predictor == PredictorKind::Oracle;
+    let launch = LaunchOptions {
+        binary: opts.sumo_binary.clone(),
+        inputs: opts.inputs.clone(),
+        seed: opts.seed,
+        step_s: dt,
+        save_rng: oracle,
+        log_file: opts.work_dir.join(if opts.control { "sumo.log" } else { "sumo-baseline.log" }),
+    };
+    let sumo = Sumo::start(&launch)?;
+    let mut ctx = Ctx {
+        sumo,
+        traci_s: 0.0,
+        t: 0.0,
+        tls_cache: HashMap::new(),
+        lane_cache: HashMap::new(),
+        _cfg: cfg,
+    };
+    let res = run_loop(cfg, plant, sur, opts, &mut ctx, n, oracle, progress);
+    let shut = ctx.sumo.shutdown();
+    let mut res = match res {
+        Ok(r) => r,
+        Err(e) => {
+            let tail = ctx.sumo.log_tail();
+            return Err(match e {
+                CosimError::Traci { t_s, source } => CosimError::SumoStart {
+                    binary: opts.sumo_binary.display().to_string(),
+                    message: format!("TraCI failed at t = {t_s} s: {source}\nSUMO's log:\n{tail}"),
+                },
+                other => other,
+            });
+        }
+    };
+    shut?;
+    res.sumo_version = ctx.sumo.version.clone();
+    res.traci_s = ctx.traci_s;
+    res.round_trips = ctx.sumo.conn.round_trips;
+    res.wall_s = wall0.elapsed().as_secs_f64();
+    Ok(res)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run_loop(
+    cfg: &VehicleConfig,
+    plant: &Plant,
+    sur: &Surrogates,
+    opts: &CosimOptions,
+    ctx: &mut Ctx<'_>,
+    n: usize,
+    oracle: bool,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<CosimResult, CosimError> {
+    let c = &cfg.controller;
+    let dt = c.dt_s;
+    let begin = ctx.sumo.conn.time().map_err(|e| traci_err(0.0, e))?;
+    ctx.t = begin;
+    let mut res = CosimResult {
+        sumo_version: String::new(),
+        dt_s: dt,
+        begin_s: begin,
+        end_s: begin,
+        vehicles: BTreeMap::new(),
+        controlled: BTreeMap::new(),
+        edges: Vec::new(),
+        collisions: 0,
+        teleports: 0,
+        emergency_brakes: 0,
+        wall_s: 0.0,
+        traci_s: 0.0,
+        mpc_s: 0.0,
+        oracle_s: 0.0,
+        steps: 0,
+        round_trips: 0,
+    };
+    let mut edge_ix: HashMap<String, u32> = HashMap::new();
+    let mut live: Vec<String>;
+    let mut cars: Vec<Car<'_>> = Vec::new();
+    let mut prev_colliding: HashSet<String> = HashSet::new();
+    let mut prev_emergency: HashSet<String> = HashSet::new();
+    let mut tls_log: HashMap<String, Vec<(f64, String)>> = HashMap::new();
+    let ego_set: HashSet<&str> = opts.ego.iter().map(|s| s.as_str()).collect();
+    let mut egos_seen: HashSet<String> = HashSet::new();
+    let ui = c.update_interval_s;
+    let state_file = opts.work_dir.join("oracle-state.xml");
+    let state_path = state_file.display().to_string();
+    let mut k_step = 0usize;
+    loop {
+        // 1. advance SUMO
+        let t0 = Instant::now();
+        ctx.sumo.conn.step(0.0).map_err(|e| traci_err(ctx.t, e))?;
+        ctx.traci_s += t0.elapsed().as_secs_f64();
+        k_step += 1;
+        res.steps += 1;
+        let mut b = Batch::new();
+        b.get(id::GET_SIM, id::VAR_TIME, "", None);
+        b.get(id::GET_SIM, id::VAR_DEPARTED_VEHICLES_IDS, "", None);
+        b.get(id::GET_SIM, id::VAR_ARRIVED_VEHICLES_IDS, "", None);
+        b.get(id::GET_SIM, id::VAR_COLLIDING_VEHICLES_IDS, "", None);
+        b.get(id::GET_SIM, id::VAR_TELEPORT_STARTING_VEHICLES_IDS, "", None);
+        b.get(id::GET_SIM, id::VAR_EMERGENCYSTOPPING_VEHICLES_IDS, "", None);
+        b.get(id::GET_SIM, id::VAR_MIN_EXPECTED_VEHICLES, "", None);
+        b.get(id::GET_VEHICLE, id::ID_LIST, "", None);
+        let a = ctx.run(&b)?;
+        let t_prev = ctx.t;
+        let e = |x| traci_err(t_prev, x);
+        let t = a.f64(0).map_err(e)?;
+        ctx.t = t;
+        res.end_s = t;
+        let departed = a.string_list(1).map_err(e)?;
+        let arrived = a.string_list(2).map_err(e)?;
+        let colliding: HashSet<String> = a.string_list(3).map_err(e)?.into_iter().collect();
+        let teleporting = a.string_list(4).map_err(e)?;
+        let emergency: HashSet<String> = a.string_list(5).map_err(e)?.into_iter().collect();
+        let expected = a.i32(6).map_err(e)?;
+        live = a.string_list(7).map_err(e)?;
+        for v in &arrived {
+            if let Some(tr) = res.vehicles.get_mut(v) {
+                tr.arrive_s = Some(t);
+            }
+        }
+        // finished controlled cars leave the loop
+        let arrived_set: HashSet<&String> = arrived.iter().collect();
+        let mut i = 0;
+        while i < cars.len() {
+            if arrived_set.contains(&cars[i].id) {
+                let car = cars.remove(i);
+                res.controlled.insert(car.id.clone(), car.trace);
+            } else {
+                i += 1;
+            }
+        }
+        let new_coll: Vec<&String> = colliding.difference(&prev_colliding).collect();
+        res.collisions += new_coll.len().div_ceil(2);
+        for v in &new_coll {
+            if let Some(tr) = res.vehicles.get_mut(*v) {
+                tr.collisions += 1;
+            }
+        }
+        prev_colliding = colliding;
+        for v in emergency.difference(&prev_emergency) {
+            res.emergency_brakes += 1;
+            if let Some(tr) = res.vehicles.get_mut(v) {
+                tr.emergency_brakes += 1;
+            }
+        }
+        prev_emergency = emergency;
+        for v in &teleporting {
+            res.teleports += 1;
+            if let Some(tr) = res.vehicles.get_mut(v) {
+                tr.teleports += 1;
+            }
+        }
+        // 2. departures
+        if !departed.is_empty() {
+            let mut b = Batch::new();
+            for v in &departed {
+                b.get(id::GET_VEHICLE, id::VAR_TYPE, v, None);
+                b.get(id::GET_VEHICLE, id::VAR_VEHICLECLASS, v, None);
+                b.get(id::GET_VEHICLE, id::VAR_LENGTH, v, None);
+                b.get(id::GET_VEHICLE, id::VAR_MINGAP, v, None);
+            }
+            let a = ctx.run(&b)?;
+            let e = |x| traci_err(t, x);
+            let mut take = Batch::new();
+            for (i, v) in departed.iter().enumerate() {
+                let vtype = a.string(4 * i).map_err(e)?;
+                let vclass = a.string(4 * i + 1).map_err(e)?;
+                let length_m = a.f64(4 * i + 2).map_err(e)?;
+                let min_gap = a.f64(4 * i + 3).map_err(e)?;
+                let matches = match &opts.controlled_type {
+                    Some(ty) => *ty == vtype || *ty == vclass,
+                    None => vclass == "passenger",
+                };
+                let selected = ego_set.contains(v.as_str())
+                    || (matches && opts.penetration > 0.0 && selection_draw(opts.seed, v) < opts.penetration);
+                if ego_set.contains(v.as_str()) {
+                    egos_seen.insert(v.clone());
+                }
+                res.vehicles.insert(
+                    v.clone(),
+                    VehicleTrace {
+                        id: v.clone(),
+                        vtype,
+                        vclass,
+                        length_m,
+                        depart_s: t,
+                        arrive_s: None,
+                        selected,
+                        samples: Vec::new(),
+                        leaders: BTreeSet::new(),
+                        collisions: 0,
+                        teleports: 0,
+                        emergency_brakes: 0,
+                    },
+                );
+                if selected && opts.control {
+                    let mut w = Writer::default();
+                    w.typed_i32(0);
+                    take.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, v, &w);
+                    cars.push(Car {
+                        id: v.clone(),
+                        mpc: Mpc::new(cfg, plant, sur, opts.mpc.clone()),
+                        x: PlantState {
+                            t_s: t,
+                            d_m: 0.0,
+                            v_mps: 0.0,
+                            soc: cfg.simulation.soc0,
+                        },
+                        plan: None,
+                        tf_fb: 0.0,
+                        tr_fb: 0.0,
+                        in_safety: false,
+                        force_update: true,
+                        sc: Scenario {
+                            name: v.clone(),
+                            description: String::new(),
+                            reference_analog: None,
+                            metadata: Metadata::default(),
+                            lead: dummy_lead(),
+                            lead_length_m: 5.0,
+                            signals: Vec::new(),
+                            speed_limit: RouteProfile::constant(c.v_max_mps),
+                            grade: RouteProfile::constant(0.0),
+                        },
+                        min_gap_m: min_gap,
+                        last_leader: None,
+                        trace: ControlledTrace {
+                            id: v.clone(),
+                            steps: Vec::new(),
+                            updates: Vec::new(),
+                            predictions: Vec::new(),
+                            signal_predictions: Vec::new(),
+                            red_crossings: 0,
+                            yellow_crossings: 0,
+                            safety_events: 0,
+                            safety_steps: 0,
+                            leader_changes: 0,
+                            leaders: Vec::new(),
+                            max_sync_error_m: 0.0,
+                            missing_steps: 0,
+                        },
+                        obs: None,
+                        pred: None,
+                    });
+                }
+            }
+            if !take.is_empty() {
+                ctx.run(&take)?;
+            }
+        }
+        // 3. every vehicle's state (+ leaders every second, + the
+        // controlled cars' leader and signals every step)
+        let sample_leaders = k_step % 10 == 0;
+        let live_set: HashSet<&String> = live.iter().collect();
+        let ctl_ix: HashMap<String, usize> = cars
+            .iter()
+            .enumerate()
+            .filter(|(_, car)| live_set.contains(&car.id))
+            .map(|(i, car)| (car.id.clone(), i))
+            .collect();
+        let mut b = Batch::new();
+        let lp = leader_param(opts.leader_look_ahead_m);
+        let lp100 = leader_param(100.0);
+        let per = 5 + usize::from(sample_leaders);
+        for v in &live {
+            b.get(id::GET_VEHICLE, id::VAR_SPEED, v, None);
+            b.get(id::GET_VEHICLE, id::VAR_DISTANCE, v, None);
+            b.get(id::GET_VEHICLE, id::VAR_SLOPE, v, None);
+            b.get(id::GET_VEHICLE, id::VAR_ROAD_ID, v, None);
+            b.get(id::GET_VEHICLE, id::VAR_LANEPOSITION, v, None);
+            if sample_leaders {
+                b.get(id::GET_VEHICLE, id::VAR_LEADER, v, Some(&lp100));
+            }
+        }
+        let base = b.len();
+        let ctl_live: Vec<usize> = {
+            let mut v: Vec<usize> = ctl_ix.values().copied().collect();
+            v.sort();
+            v
+        };
+        for &ci in &ctl_live {
+            let v = &cars[ci].id;
+            b.get(id::GET_VEHICLE, id::VAR_LEADER, v, Some(&lp));
+            b.get(id::GET_VEHICLE, id::VAR_NEXT_TLS, v, None);
+            b.get(id::GET_VEHICLE, id::VAR_ALLOWED_SPEED, v, None);
+        }
+        let a = ctx.run(&b)?;
+        let e = |x| traci_err(t, x);
+        let mut obs_speed: HashMap<&str, f64> = HashMap::new();
+        for (i, v) in live.iter().enumerate() {
+            let j = per * i;
+            let speed = a.f64(j).map_err(e)?;
+            let odo = a.f64(j + 1).map_err(e)?;
+            let slope_deg = a.f64(j + 2).map_err(e)?;
+            let road = a.string(j + 3).map_err(e)?;
+            let lane_pos = a.f64(j + 4).map_err(e)?;
+            let nxt = edge_ix.len() as u32;
+            let ei = *edge_ix.entry(road.clone()).or_insert_with(|| {
+                res.edges.push(road.clone());
+                nxt
+            });
+            obs_speed.insert(v.as_str(), speed);
+            if let Some(tr) = res.vehicles.get_mut(v) {
+                tr.samples.push(Sample {
+                    v_mps: speed,
+                    odo_m: odo,
+                    slope_rad: slope_deg.to_radians() as f32,
+                    lane_pos_m: lane_pos as f32,
+                    edge: ei,
+                });
+                if sample_leaders {
+                    if let Some((l, _)) = decode_leader(&a, j + 5).map_err(e)? {
+                        tr.leaders.insert(l);
+                    }
+                }
+            }
+        }
+        for (q, &ci) in ctl_live.iter().enumerate() {
+            let j = base + 3 * q;
+            let car = &mut cars[ci];
+            let tr = &res.vehicles[&car.id];
+            let s = tr.samples.last().copied();
+            let Some(s) = s else { continue };
+            if tr.samples.len() == 1 {
+                // just departed: the plant starts from SUMO's insertion
+                car.x = PlantState {
+                    t_s: t,
+                    d_m: s.odo_m,
+                    v_mps: s.v_mps,
+                    soc: cfg.simulation.soc0,
+                };
+            }
+            car.trace.max_sync_error_m = car.trace.max_sync_error_m.max((s.odo_m - car.x.d_m).abs());
+            car.obs = Some(CarObs {
+                odo_m: s.odo_m,
+                slope_rad: s.slope_rad as f64,
+                allowed_mps: a.f64(j + 2).map_err(e)?,
+                leader: decode_leader(&a, j).map_err(e)?,
+                tls: decode_tls(&a, j + 1).map_err(e)?,
+            });
+        }
+        for car in cars.iter_mut() {
+            if !ctl_ix.contains_key(car.id.as_str()) {
+                car.obs = None;
+                car.trace.missing_steps += 1;
+            }
+        }
+        progress(t);
+        if t >= opts.until_s - 1e-9 || (expected <= 0 && live.is_empty() && k_step > 1) {
+            break;
+        }
+        if cars.is_empty() {
+            continue;
+        }
+        // 4. leaders of the controlled cars and the signals ahead
+        let on_grid = ((t / ui) - (t / ui).round()).abs() < 1e-6;
+        let mut leader_ids: BTreeSet<String> = BTreeSet::new();
+        let mut tls_ids: BTreeSet<String> = BTreeSet::new();
+        let mut due: Vec<usize> = Vec::new();
+        for (i, car) in cars.iter().enumerate() {
+            let Some(o) = &car.obs else { continue };
+            if let Some((l, _)) = &o.leader {
+                leader_ids.insert(l.clone());
+            }
+            for nt in &o.tls {
+                tls_ids.insert(nt.tls_id.clone());
+            }
+            if car.force_update || on_grid {
+                due.push(i);
+            }
+        }
+        let model = opts.predictor == PredictorKind::Model;
+        let mut leads: HashMap<String, LeadObs> = HashMap::new();
+        if !leader_ids.is_empty() {
+            let mut b = Batch::new();
+            let per = if model { 7 } else { 4 };
+            for l in &leader_ids {
+                b.get(id::GET_VEHICLE, id::VAR_SPEED, l, None);
+                b.get(id::GET_VEHICLE, id::VAR_ACCELERATION, l, None);
+                b.get(id::GET_VEHICLE, id::VAR_LENGTH, l, None);
+                b.get(id::GET_VEHICLE, id::VAR_ALLOWED_SPEED, l, None);
+                if model {
+                    b.get(id::GET_VEHICLE, id::VAR_LEADER, l, Some(&lp));
+                    b.get(id::GET_VEHICLE, id::VAR_NEXT_TLS, l, None);
+                    b.get(id::GET_VEHICLE, id::VAR_MINGAP, l, None);
+                }
+            }
+            let a = ctx.run(&b)?;
+            let e = |x| traci_err(t, x);
+            for (i, l) in leader_ids.iter().enumerate() {
+                let j = per * i;
+                let mut o = LeadObs {
+                    v_mps: a.f64(j).map_err(e)?,
+                    a_mps2: a.f64(j + 1).map_err(e)?,
+                    length_m: a.f64(j + 2).map_err(e)?,
+                    allowed_mps: a.f64(j + 3).map_err(e)?,
+                    ..LeadObs::default()
+                };
+                if model {
+                    o.own_leader = decode_leader(&a, j + 4).map_err(e)?;
+                    o.tls = decode_tls(&a, j + 5).map_err(e)?;
+                    o.min_gap_m = a.f64(j + 6).map_err(e)?;
+                    for nt in &o.tls {
+                        tls_ids.insert(nt.tls_id.clone());
+                    }
+                }
+                leads.insert(l.clone(), o);
+            }
+        }
+        let tls_now = if tls_ids.is_empty() {
+            HashMap::new()
+        } else {
+            ctx.tls_now(&tls_ids)?
+        };
+        for (tid, s) in &tls_now {
+            let log = tls_log.entry(tid.clone()).or_default();
+            if log.last().is_none_or(|(_, st)| *st != s.state) {
+                log.push((t, s.state.clone()));
+            }
+        }
+        let horizon_end = t + n as f64 * dt + 120.0;
+        // 5. scenarios and predictions of the cars due
+        for &i in &due {
+            let car = &mut cars[i];
+            let Some(o) = car.obs.clone() else { continue };
+            let d = car.x.d_m;
+            car.sc.signals = signals_of(&o.tls, &tls_now, d, t, horizon_end, 1000.0);
+            car.sc.grade = RouteProfile::constant(o.slope_rad);
+            car.sc.speed_limit = speed_profile(ctx, &car.id, d, o.allowed_mps)?;
+            if let Some((l, _)) = &o.leader {
+                car.sc.lead_length_m = leads.get(l).map_or(5.0, |x| x.length_m);
+            }
+            let leader_id = o.leader.as_ref().map(|(l, _)| l.clone());
+            if leader_id != car.last_leader {
+                if !car.trace.updates.is_empty() {
+                    car.trace.leader_changes += 1;
+                }
+                if let Some(l) = &leader_id {
+                    if !car.trace.leaders.contains(l) {
+                        car.trace.leaders.push(l.clone());
+                    }
+                }
+                car.last_leader = leader_id.clone();
+            }
+            // the first signal's predicted next change
+            if let (Some(nt), Some(sig)) = (o.tls.first(), car.sc.signals.first()) {
+                if let (Some(tn), Some(iv)) = (tls_now.get(&nt.tls_id), sig.intervals.first()) {
+                    car.trace.signal_predictions.push(SignalPrediction {
+                        t_s: t,
+                        tls: nt.tls_id.clone(),
+                        link: nt.link_index,
+                        fixed_time: is_fixed_time(&tn.logic),
+                        predicted_s: iv.end_s,
+                        actual_s: None,
+                    });
+                }
+            }
+            if oracle {
+                continue;
+            }
+            let tp = Instant::now();
+            let pred = match (&o.leader, opts.predictor) {
+                (Some((l, dist)), kind) => {
+                    let lo = leads.get(l).cloned().unwrap_or_default();
+                    let rear = d + dist + car.min_gap_m;
+                    let own = lo.own_leader.as_ref().map(|(_, g)| (g + lo.min_gap_m, 0.0));
+                    let own = match (&lo.own_leader, own) {
+                        (Some((ol, _)), Some((g, _))) => {
+                            Some((g, leads.get(ol).map_or(obs_speed.get(ol.as_str()).copied().unwrap_or(0.0), |x| x.v_mps)))
+                        }
+                        _ => None,
+                    };
+                    let lead_front = rear + lo.length_m;
+                    let ln = LeadNow {
+                        rear_m: rear,
+                        v_mps: lo.v_mps,
+                        a_mps2: lo.a_mps2,
+                        length_m: lo.length_m,
+                        v_allowed_mps: lo.allowed_mps,
+                        own_leader: own,
+                        signals: if kind == PredictorKind::Model {
+                            signals_of(&lo.tls, &tls_now, lead_front, t, horizon_end, 1000.0)
+                        } else {
+                            Vec::new()
+                        },
+                    };
+                    match kind {
+                        PredictorKind::ConstantSpeed => predict::constant_speed(&ln, n, dt),
+                        PredictorKind::ConstantAccel => predict::constant_accel(&ln, n, dt),
+                        PredictorKind::Model | PredictorKind::Oracle => predict::model(&ln, t, n, dt),
+                    }
+                }
+                (None, _) => free_road_prediction(cfg, car, t, n),
+            };
+            car.pred = Some((pred, leader_id, tp.elapsed().as_secs_f64()));
+        }
+        if oracle && !due.is_empty() {
+            let to = Instant::now();
+            oracle_lookahead(ctx, plant, cfg, &mut cars, &due, n, &state_path, &leads)?;
+            let spent = to.elapsed().as_secs_f64();
+            res.oracle_s += spent;
+            let per_car = spent / due.len() as f64;
+            for &i in &due {
+                if let Some(p) = cars[i].pred.as_mut() {
+                    p.2 = per_car;
+                }
+            }
+        }
+        // 6. MPC updates in parallel, one car per task
+        let tm = Instant::now();
+        let due_set: HashSet<usize> = due.iter().copied().collect();
+        let updates: Vec<(usize, Plan, UpdateRecord)> = cars
+            .par_iter_mut()
+            .enumerate()
+            .filter(|(i, car)| due_set.contains(i) && car.obs.is_some() && !car.in_safety)
+            .filter_map(|(i, car)| {
+                let (pred, _, _) = car.pred.as_ref()?;
+                let meas = Measured {
+                    d_m: car.x.d_m,
+                    v_mps: car.x.v_mps,
+                    soc: car.x.soc,
+                    t_front_nm: car.tf_fb,
+                    t_rear_nm: car.tr_fb,
+                };
+                let (plan, rec) = car.mpc.update(&car.sc, t, &meas, pred);
+                Some((i, plan, rec))
+            })
+            .collect();
+        res.mpc_s += tm.elapsed().as_secs_f64();
+        for (i, plan, rec) in updates {
+            let car = &mut cars[i];
+            car.plan = Some(plan);
+            car.trace.updates.push(rec);
+            car.force_update = false;
+            if let Some((p, l, cost)) = car.pred.take() {
+                car.trace.predictions.push(PredictionRecord {
+                    t_s: t,
+                    lead: l,
+                    rear_m: p.rear_m,
+                    cost_s: cost,
+                });
+            }
+        }
+        // 7. plant steps and speeds for SUMO
+        let mut b = Batch::new();
+        for car in cars.iter_mut() {
+            let Some(o) = car.obs.clone() else { continue };
+            let (gap, lead_v, lead_a) = match &o.leader {
+                Some((l, dist)) => {
+                    let lo = leads.get(l).cloned().unwrap_or_default();
+                    (dist + car.min_gap_m, lo.v_mps, lo.a_mps2)
+                }
+                None => (f64::NAN, f64::NAN, 0.0),
+            };
+            let triggered = opts.safety
+                && gap.is_finite()
+                && safety_triggered(gap, car.x.v_mps, lead_v, lead_a, -c.a_min_mps2, c.gap_hard_min_m);
+            let hold = opts.safety && car.in_safety && gap.is_finite() && gap < c.gap_hard_min_m;
+            let safety = triggered || hold;
+            let planned = car.plan.as_ref().and_then(|p| {
+                (p.source != PlanSource::CarFollowing)
+                    .then(|| p.input_at(t, dt))
+                    .flatten()
+            });
+            let (source, mut u) = match planned {
+                Some(u) => (car.plan.as_ref().map_or(PlanSource::Mpc, |p| p.source), u),
+                None => {
+                    let (rear, vl) = if gap.is_finite() {
+                        (car.x.d_m + gap, lead_v)
+                    } else {
+                        (car.x.d_m + 1e4, c.v_max_mps)
+                    };
+                    (
+                        PlanSource::CarFollowing,
+                        car_following_input(cfg, plant, &car.sc, t, car.x.d_m, car.x.v_mps, rear, vl),
+                    )
+                }
+            };
+            let u_plan = u;
+            if source != PlanSource::CarFollowing {
+                let w = plant.drivetrain.omega(car.x.v_mps);
+                let total = u.t_front_nm + u.t_rear_nm;
+                let maps = |front: bool, w: f64, t: f64| {
+                    if front {
+                        plant.drivetrain.front.power_w(w, t)
+                    } else {
+                        plant.drivetrain.rear.power_w(w, t)
+                    }
+                };
+                if let Some((tf, tr, p)) = plant.drivetrain.best_split_for_total(w, total, &maps) {
+                    if p <= plant.drivetrain.traction_power_w(w, u.t_front_nm, u.t_rear_nm) {
+                        u.t_front_nm = tf;
+                        u.t_rear_nm = tr;
+                    }
+                }
+            }
+            let grade = o.slope_rad;
+            if safety {
+                let f = plant.vehicle.params.mass_kg * opts.emergency_decel_mps2
+                    - plant.vehicle.road_load_n(car.x.v_mps, grade);
+                u = PlantInput {
+                    t_front_nm: 0.0,
+                    t_rear_nm: 0.0,
+                    brake_n: f.max(0.0),
+                };
+                car.trace.safety_steps += 1;
+                if !car.in_safety {
+                    car.trace.safety_events += 1;
+                }
+                car.mpc.reset();
+                car.plan = None;
+            }
+            if car.in_safety && !safety {
+                car.force_update = true;
+            }
+            car.in_safety = safety;
+            let r = plant.step(&car.x, &u, grade, dt);
+            // stop-line crossing within this step
+            if let Some(nt) = o.tls.first() {
+                let moved = r.next.d_m - car.x.d_m;
+                if nt.distance_m >= 0.0 && nt.distance_m < moved {
+                    match link_state(nt.state) {
+                        SignalState::Red => car.trace.red_crossings += 1,
+                        SignalState::Yellow => car.trace.yellow_crossings += 1,
+                        SignalState::Green => {}
+                    }
+                }
+            }
+            car.trace.steps.push(CarStep {
+                t_s: t,
+                d_m: car.x.d_m,
+                v_mps: car.x.v_mps,
+                soc: car.x.soc,
+                p_bat_w: r.p_bat_w,
+                gap_m: gap,
+                lead_v_mps: lead_v,
+                safety,
+                source,
+            });
+            if safety {
+                (car.tf_fb, car.tr_fb) = (r.applied.t_front_nm, r.applied.t_rear_nm);
+            } else {
+                (car.tf_fb, car.tr_fb) = (u_plan.t_front_nm, u_plan.t_rear_nm);
+            }
+            let mut w = Writer::default();
+            w.typed_f64(car.x.v_mps);
+            b.set(id::SET_VEHICLE, id::VAR_SPEED, &car.id, &w);
+            car.x = r.next;
+        }
+        if !b.is_empty() {
+            ctx.run(&b)?;
+        }
+    }
+    for car in cars {
+        res.controlled.insert(car.id.clone(), car.trace);
+    }
+    for ego in &opts.ego {
+        if !egos_seen.contains(ego) {
+            let some: Vec<&String> = res.vehicles.keys().take(8).collect();
+            return Err(CosimError::Input {
+                file: "--ego".into(),
+                message: format!(
+                    "vehicle `{ego}` did not depart before t = {} s (vehicles that did: {})",
+                    res.end_s,
+                    some.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+                ),
+            });
+        }
+    }
+    // actual times of the predicted signal changes
+    for tr in res.controlled.values_mut() {
+        for sp in tr.signal_predictions.iter_mut() {
+            let Some(log) = tls_log.get(&sp.tls) else { continue };
+            let state_at = |tq: f64| -> Option<SignalState> {
+                let i = log.partition_point(|(ts, _)| *ts <= tq + 1e-9);
+                (i > 0)
+                    .then(|| log[i - 1].1.chars().nth(sp.link).map(link_state))
+                    .flatten()
+            };
+            let Some(now) = state_at(sp.t_s) else { continue };
+            sp.actual_s = log
+                .iter()
+                .filter(|(ts, _)| *ts > sp.t_s + 1e-9)
+                .find(|(_, st)| st.chars().nth(sp.link).map(link_state) != Some(now))
+                .map(|(ts, _)| *ts);
+        }
+    }
+    Ok(res)
+}
+
+/// The speed limit along the controlled car's route from its position
+/// `d_m`: the allowed speed on its lane to the lane's end, then lane 0 of
+/// each next edge of its route (internal junction lanes are not counted,
+/// so later pieces start a junction's length early).
+fn speed_profile(ctx: &mut Ctx<'_>, veh: &str, d_m: f64, allowed: f64) -> Result<RouteProfile, CosimError> {
+    let mut b = Batch::new();
+    b.get(id::GET_VEHICLE, id::VAR_EDGES, veh, None);
+    b.get(id::GET_VEHICLE, id::VAR_ROUTE_INDEX, veh, None);
+    b.get(id::GET_VEHICLE, id::VAR_LANE_ID, veh, None);
+    b.get(id::GET_VEHICLE, id::VAR_LANEPOSITION, veh, None);
+    let a = ctx.run(&b)?;
+    let t = ctx.t;
+    let e = |x| traci_err(t, x);
+    let edges = a.string_list(0).map_err(e)?;
+    let ri = a.i32(1).map_err(e)?.max(0) as usize;
+    let lane = a.string(2).map_err(e)?;
+    let pos = a.f64(3).map_err(e)?;
+    let (_, len) = ctx.lane(&lane)?;
+    let mut pairs = vec![(d_m, allowed)];
+    let mut at = d_m + (len - pos).max(0.0);
+    for edge in edges.iter().skip(ri + 1) {
+        if at > d_m + 600.0 {
+            break;
+        }
+        let (v, l) = ctx.lane(&format!("{edge}_0"))?;
+        pairs.push((at, v));
+        at += l;
+    }
+    Ok(RouteProfile::from_pairs(pairs))
+}
+
+/// The virtual lead of a controlled car with no vehicle ahead.
+fn free_road_prediction(cfg: &VehicleConfig, car: &Car<'_>, t: f64, n: usize) -> Prediction {
+    let c = &cfg.controller;
+    let v_des = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
+    predict::free_road(
+        car.x.d_m,
+        car.x.v_mps,
+        v_des,
+        0.8 * c.d_max_m,
+        &car.sc.signals,
+        t,
+        n,
+        c.dt_s,
+    )
+}
+
+/// The oracle: save SUMO's state, run one horizon with every controlled
+/// car following its current plan, record the leader of each car due (by
+/// id) and restore the state.
+#[allow(clippy::too_many_arguments)]
+fn oracle_lookahead(
+    ctx: &mut Ctx<'_>,
+    plant: &Plant,
+    cfg: &VehicleConfig,
+    cars: &mut [Car<'_>],
+    due: &[usize],
+    n: usize,
+    state_path: &str,
+    leads: &HashMap<String, LeadObs>,
+) -> Result<(), CosimError> {
+    let dt = cfg.controller.dt_s;
+    let t = ctx.t;
+    let e = |x| traci_err(t, x);
+    let t0 = Instant::now();
+    ctx.sumo.conn.save_state(state_path).map_err(e)?;
+    let active: Vec<usize> = (0..cars.len()).filter(|&i| cars[i].obs.is_some()).collect();
+    let speeds: Vec<Vec<f64>> = active
+        .iter()
+        .map(|&i| {
+            let car = &cars[i];
+            let g = car.obs.as_ref().map_or(0.0, |o| o.slope_rad);
+            plan_speeds(plant, &car.x, car.plan.as_ref(), g, n, dt)
+        })
+        .collect();
+    // leader ids to track and their odometers now
+    let tracked: BTreeSet<String> = due
+        .iter()
+        .filter_map(|&i| cars[i].obs.as_ref().and_then(|o| o.leader.as_ref().map(|l| l.0.clone())))
+        .collect();
+    let tracked: Vec<String> = tracked.into_iter().collect();
+    let mut odo: HashMap<String, Vec<(f64, f64)>> = HashMap::new();
+    {
+        let mut b = Batch::new();
+        for l in &tracked {
+            b.get(id::GET_VEHICLE, id::VAR_DISTANCE, l, None);
+            b.get(id::GET_VEHICLE, id::VAR_SPEED, l, None);
+        }
+        if !b.is_empty() {
+            let a = ctx.sumo.conn.run(&b).map_err(e)?;
+            for (i, l) in tracked.iter().enumerate() {
+                odo.insert(l.clone(), vec![(a.f64(2 * i).map_err(e)?, a.f64(2 * i + 1).map_err(e)?)]);
+            }
+        }
+    }
+    let mut gone: HashSet<String> = HashSet::new();
+    for k in 0..n {
+        let mut b = Batch::new();
+        for (q, &i) in active.iter().enumerate() {
+            let mut w = Writer::default();
+            w.typed_f64(speeds[q][k]);
+            b.set(id::SET_VEHICLE, id::VAR_SPEED, &cars[i].id, &w);
+        }
+        if !b.is_empty() {
+            ctx.sumo.conn.run(&b).map_err(e)?;
+        }
+        ctx.sumo.conn.step(0.0).map_err(e)?;
+        let mut b = Batch::new();
+        b.get(id::GET_SIM, id::VAR_ARRIVED_VEHICLES_IDS, "", None);
+        let a = ctx.sumo.conn.run(&b).map_err(e)?;
+        for v in a.string_list(0).map_err(e)? {
+            gone.insert(v);
+        }
+        let alive: Vec<&String> = tracked.iter().filter(|l| !gone.contains(*l)).collect();
+        if alive.is_empty() {
+            continue;
+        }
+        let mut b = Batch::new();
+        for l in &alive {
+            b.get(id::GET_VEHICLE, id::VAR_DISTANCE, l, None);
+            b.get(id::GET_VEHICLE, id::VAR_SPEED, l, None);
+        }
+        let a = ctx.sumo.conn.run(&b).map_err(e)?;
+        for (i, l) in alive.iter().enumerate() {
+            odo.get_mut(*l)
+                .expect("tracked")
+                .push((a.f64(2 * i).map_err(e)?, a.f64(2 * i + 1).map_err(e)?));
+        }
+    }
+    ctx.sumo.conn.load_state(state_path).map_err(e)?;
+    // restore the controlled cars' speed mode (a loaded state carries none)
+    let mut b = Batch::new();
+    for &i in &active {
+        let mut w = Writer::default();
+        w.typed_i32(0);
+        b.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, &cars[i].id, &w);
+    }
+    if !b.is_empty() {
+        ctx.sumo.conn.run(&b).map_err(e)?;
+    }
+    ctx.traci_s += 0.0 * t0.elapsed().as_secs_f64();
+    for &i in due {
+        let car = &mut cars[i];
+        let Some(o) = car.obs.clone() else { continue };
+        let pred = match &o.leader {
+            Some((l, dist)) => {
+                let rear0 = car.x.d_m + dist + car.min_gap_m;
+                let series = &odo[l];
+                let (o0, _) = series[0];
+                let mut p = Prediction {
+                    rear_m: Vec::with_capacity(n + 1),
+                    v_mps: Vec::with_capacity(n + 1),
+                    a_mps2: Vec::with_capacity(n + 1),
+                };
+                for k in 0..=n {
+                    let (ok, vk) = match series.get(k) {
+                        Some(s) => *s,
+                        None => {
+                            // the lead left the network: extrapolated at its last speed
+                            let (ol, vl) = *series.last().expect("non-empty");
+                            (ol + vl * dt * (k + 1 - series.len()) as f64, vl)
+                        }
+                    };
+                    p.rear_m.push(rear0 + ok - o0);
+                    p.v_mps.push(vk);
+                }
+                for k in 0..=n {
+                    let a = if k < n { (p.v_mps[k + 1] - p.v_mps[k]) / dt } else { 0.0 };
+                    p.a_mps2.push(a);
+                }
+                let _ = leads;
+                p
+            }
+            None => free_road_prediction(cfg, car, t, n),
+        };
+        car.pred = Some((pred, o.leader.as_ref().map(|l| l.0.clone()), 0.0));
+    }
+    Ok(())
+}

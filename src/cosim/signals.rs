@@ -1,0 +1,169 @@
+//! Signal windows from a running SUMO: the future state of one link of a
+//! traffic light, built from its program (phases, durations) and its
+//! current phase and next scheduled switch.
+//!
+//! **Fixed-time programs** (SUMO logic type 0, static): the current phase
+//! ends at SUMO's next switch, the following phases last their programmed
+//! durations, in program order (or the first `next` index when a phase
+//! names its successors). This is exact as long as nobody changes the
+//! program.
+//!
+//! **Actuated programs** (any other type): the future is a prediction.
+//! The current phase ends at SUMO's currently scheduled switch
+//! (`getNextSwitch`: for an actuated phase the end that the detector
+//! gaps allow so far; traffic arriving later may still extend it up to
+//! `maxDur`), and the following phases last their programmed `duration`
+//! clamped to `[minDur, maxDur]`. The co-simulation measures this
+//! prediction's error against the switch SUMO actually makes
+//! ([`crate::cosim::run`] records each predicted next change of a link's
+//! state and the time it happened).
+
+use super::traci::Logic;
+use crate::scenario::{SignalInterval, SignalState};
+
+/// The state of a SUMO link character (`G g o O` green, `y Y` yellow,
+/// `r R u s` red; anything else, e.g. `O` off, counts as green: the
+/// signal does not stop the car).
+pub fn link_state(c: char) -> SignalState {
+    match c {
+        'y' | 'Y' => SignalState::Yellow,
+        'r' | 'R' | 'u' | 's' => SignalState::Red,
+        _ => SignalState::Green,
+    }
+}
+
+/// Whether a logic type is fixed-time (SUMO's `TrafficLightType::STATIC`).
+pub fn is_fixed_time(logic: &Logic) -> bool {
+    logic.kind == 0
+}
+
+/// The predicted state intervals of link `link` from `t_now_s` to at
+/// least `until_s` (absolute simulation time, s), given the program, the
+/// current phase and SUMO's next switch time. Consecutive equal states
+/// are merged. Returns `None` if the link index or the phase is not in
+/// the program.
+pub fn link_timeline(
+    logic: &Logic,
+    current_phase: usize,
+    next_switch_s: f64,
+    link: usize,
+    t_now_s: f64,
+    until_s: f64,
+) -> Option<Vec<SignalInterval>> {
+    let n = logic.phases.len();
+    if n == 0 || current_phase >= n {
+        return None;
+    }
+    let state_of = |p: usize| -> Option<SignalState> {
+        logic.phases[p].state.chars().nth(link).map(link_state)
+    };
+    let fixed = is_fixed_time(logic);
+    let mut out: Vec<SignalInterval> = Vec::new();
+    let mut push = |a: f64, b: f64, s: SignalState| {
+        if b <= a {
+            return;
+        }
+        match out.last_mut() {
+            Some(last) if last.state == s => last.end_s = b,
+            _ => out.push(SignalInterval {
+                start_s: a,
+                end_s: b,
+                state: s,
+            }),
+        }
+    };
+    let mut p = current_phase;
+    let mut t = t_now_s;
+    let mut end = next_switch_s.max(t_now_s);
+    push(t, end, state_of(p)?);
+    // Guard against programs of zero-length phases only.
+    let mut guard = 0usize;
+    while end < until_s && guard < 100_000 {
+        guard += 1;
+        t = end;
+        p = logic.phases[p]
+            .next
+            .first()
+            .copied()
+            .filter(|&q| q < n)
+            .unwrap_or((p + 1) % n);
+        let ph = &logic.phases[p];
+        let d = if fixed {
+            ph.duration_s
+        } else {
+            let lo = ph.min_dur_s.max(0.0);
+            let hi = if ph.max_dur_s >= lo { ph.max_dur_s } else { f64::INFINITY };
+            ph.duration_s.clamp(lo, hi)
+        };
+        end = t + d.max(0.0);
+        push(t, end, state_of(p)?);
+    }
+    if out.is_empty() {
+        return None;
+    }
+    // The controller's `state_at` holds the last state past the end; make
+    // the timeline reach `until_s` in any case.
+    if let Some(last) = out.last_mut() {
+        last.end_s = last.end_s.max(until_s);
+    }
+    Some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::traci::Phase;
+
+    fn logic(kind: i32) -> Logic {
+        let ph = |d: f64, s: &str, lo: f64, hi: f64| Phase {
+            duration_s: d,
+            state: s.to_string(),
+            min_dur_s: lo,
+            max_dur_s: hi,
+            next: vec![],
+        };
+        Logic {
+            program_id: "0".into(),
+            kind,
+            current_phase: 0,
+            phases: vec![
+                ph(30.0, "Gr", 10.0, 40.0),
+                ph(3.0, "yr", 3.0, 3.0),
+                ph(20.0, "rG", 5.0, 50.0),
+                ph(3.0, "ry", 3.0, 3.0),
+            ],
+        }
+    }
+
+    #[test]
+    fn fixed_time_timeline_repeats_the_cycle() {
+        let l = logic(0);
+        let tl = link_timeline(&l, 0, 110.0, 0, 100.0, 200.0).unwrap();
+        // green to the switch, yellow 3 s, red 23 s, green 30 s, ...
+        assert_eq!(tl[0].state, SignalState::Green);
+        assert_eq!(tl[0].end_s, 110.0);
+        assert_eq!(tl[1].state, SignalState::Yellow);
+        assert_eq!(tl[1].end_s, 113.0);
+        assert_eq!(tl[2].state, SignalState::Red);
+        assert_eq!(tl[2].end_s, 136.0);
+        assert_eq!(tl[3].state, SignalState::Green);
+        assert_eq!(tl[3].end_s, 166.0);
+        assert!(tl.last().unwrap().end_s >= 200.0);
+        // link 1 is red through phases 0 and 1 (merged)
+        let tl1 = link_timeline(&l, 0, 110.0, 1, 100.0, 150.0).unwrap();
+        assert_eq!(tl1[0].state, SignalState::Red);
+        assert_eq!(tl1[0].end_s, 113.0);
+    }
+
+    #[test]
+    fn actuated_durations_clamped_and_bad_links_rejected() {
+        let mut l = logic(3);
+        l.phases[2].duration_s = 80.0; // above maxDur 50
+        let tl = link_timeline(&l, 1, 101.0, 1, 100.0, 200.0).unwrap();
+        assert_eq!(tl[0].state, SignalState::Red);
+        assert_eq!(tl[1].state, SignalState::Green);
+        assert_eq!(tl[1].end_s - tl[1].start_s, 50.0);
+        assert!(link_timeline(&l, 0, 101.0, 7, 100.0, 200.0).is_none());
+        assert!(link_timeline(&l, 9, 101.0, 0, 100.0, 200.0).is_none());
+    }
+}

@@ -1,0 +1,151 @@
+//! TraCI client against the real SUMO (no mock): handshake, steps, typed
+//! getters, leaders, next signals, programs, set speed / speed mode, state
+//! save/load, errors, batches, clean shutdown.
+
+mod cosim_common;
+
+use ecodrive::cosim::sumo::{LaunchOptions, Sumo};
+use ecodrive::cosim::traci::{id, Batch, TraciError};
+use ecodrive::cosim::SumoInputs;
+
+fn start(routes: &str, seed: u64, dir: &std::path::Path) -> Option<Sumo> {
+    let bin = cosim_common::sumo()?;
+    let opts = LaunchOptions {
+        binary: bin,
+        inputs: SumoInputs::Files {
+            net: cosim_common::fixture("small.net.xml"),
+            routes: vec![cosim_common::fixture(routes)],
+            additional: vec![],
+        },
+        seed,
+        step_s: 0.1,
+        save_rng: true,
+        log_file: dir.join("sumo.log"),
+    };
+    Some(Sumo::start(&opts).expect("SUMO starts"))
+}
+
+#[test]
+fn protocol_against_real_sumo() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut s) = start("turn.rou.xml", 7, dir.path()) else { return };
+    assert_eq!(s.api, 22, "TraCI API of SUMO 1.28: {}", s.version);
+    assert!(s.version.contains("1.28") || s.version.contains("1_28"), "{}", s.version);
+    let c = &mut s.conn;
+    assert_eq!(c.time().unwrap(), 0.0);
+    // step to 64 s: lead (60 s), ego (63 s) and far (45 s) are on the road
+    c.step(64.0).unwrap();
+    assert!((c.time().unwrap() - 64.0).abs() < 1e-9);
+    c.step(0.0).unwrap();
+    assert!((c.time().unwrap() - 64.1).abs() < 1e-9, "one 0.1 s step");
+    let ids = c
+        .get_string_list(id::GET_VEHICLE, id::ID_LIST, "")
+        .unwrap();
+    for v in ["lead", "ego", "far"] {
+        assert!(ids.contains(&v.to_string()), "{v} in {ids:?}");
+    }
+    // typed getters
+    let v = c.get_f64(id::GET_VEHICLE, id::VAR_SPEED, "ego").unwrap();
+    assert!(v > 5.0 && v < 15.0, "speed {v}");
+    assert_eq!(c.get_string(id::GET_VEHICLE, id::VAR_ROAD_ID, "ego").unwrap(), "W_J1");
+    assert_eq!(c.get_string(id::GET_VEHICLE, id::VAR_TYPE, "ego").unwrap(), "car");
+    let edges = c.get_string_list(id::GET_VEHICLE, id::VAR_EDGES, "lead").unwrap();
+    assert_eq!(edges, vec!["W_J1".to_string(), "J1_S1".to_string()]);
+    let pos_ego = c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "ego").unwrap();
+    let pos_lead = c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "lead").unwrap();
+    // leader: the lead, at (pos_lead − length) − pos_ego − minGap
+    let (l, dist) = c.leader("ego", 300.0).unwrap().expect("a leader");
+    assert_eq!(l, "lead");
+    assert!((dist - (pos_lead - 5.0 - pos_ego - 2.5)).abs() < 1e-6, "dist {dist}");
+    // next TLS: J1 ahead at the end of W_J1 (400 m lane minus junction)
+    let tls = c.next_tls("ego").unwrap();
+    assert_eq!(tls[0].tls_id, "J1");
+    let lane_len = c.get_f64(id::GET_LANE, id::VAR_LENGTH, "W_J1_0").unwrap();
+    assert!((tls[0].distance_m - (lane_len - pos_ego)).abs() < 1e-6);
+    let state = c
+        .get_string(id::GET_TL, id::TL_RED_YELLOW_GREEN_STATE, "J1")
+        .unwrap();
+    assert_eq!(state.chars().nth(tls[0].link_index), Some(tls[0].state));
+    assert_eq!(tls.len(), 2, "J1 and J2 on the through route: {tls:?}");
+    // programs: J1 static with 4 phases, J2 actuated
+    let p1 = c.tls_programs("J1").unwrap();
+    assert_eq!(p1.len(), 1);
+    assert_eq!(p1[0].kind, 0);
+    assert_eq!(p1[0].phases.len(), 4);
+    assert_eq!(p1[0].phases[0].duration_s, 42.0);
+    assert_eq!(p1[0].phases[0].state, "GgGGrrrr");
+    let p2 = c.tls_programs("J2").unwrap();
+    assert_eq!(p2[0].kind, 3, "actuated");
+    assert_eq!(p2[0].phases[0].max_dur_s, 50.0);
+    let next = c.get_f64(id::GET_TL, id::TL_NEXT_SWITCH, "J1").unwrap();
+    assert!(next > 64.0 && next <= 64.1 + 45.0, "next switch {next}");
+    // a lane's shape and speed
+    let shape = c.lane_shape("W_J1_0").unwrap();
+    assert!(shape.len() >= 2);
+    assert_eq!(c.get_f64(id::GET_LANE, id::VAR_MAXSPEED, "W_J1_0").unwrap(), 13.89);
+    // set speed with speed mode 0: followed exactly (Euler: x += v·dt)
+    c.set_speed_mode("ego", 0).unwrap();
+    c.set_speed("ego", 3.0).unwrap();
+    let odo0 = c.get_f64(id::GET_VEHICLE, id::VAR_DISTANCE, "ego").unwrap();
+    c.step(0.0).unwrap();
+    assert_eq!(c.get_f64(id::GET_VEHICLE, id::VAR_SPEED, "ego").unwrap(), 3.0);
+    let odo1 = c.get_f64(id::GET_VEHICLE, id::VAR_DISTANCE, "ego").unwrap();
+    assert!((odo1 - odo0 - 0.3).abs() < 1e-9, "moved {}", odo1 - odo0);
+    // state save/load restores time and positions
+    let path = dir.path().join("state.xml").display().to_string();
+    c.save_state(&path).unwrap();
+    let t_save = c.time().unwrap();
+    let x_save = c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far").unwrap();
+    c.step(t_save + 5.0).unwrap();
+    assert!(c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far").unwrap() != x_save);
+    c.load_state(&path).unwrap();
+    assert!((c.time().unwrap() - t_save).abs() < 1e-9);
+    assert!((c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far").unwrap() - x_save).abs() < 1e-6);
+    // a batch: one round trip, answers in order
+    let rt = c.round_trips;
+    let mut b = Batch::new();
+    b.get(id::GET_SIM, id::VAR_TIME, "", None);
+    b.get(id::GET_VEHICLE, id::VAR_SPEED, "far", None);
+    b.get(id::GET_VEHICLE, id::VAR_ROAD_ID, "far", None);
+    let a = c.run(&b).unwrap();
+    assert_eq!(c.round_trips, rt + 1);
+    assert!((a.f64(0).unwrap() - t_save).abs() < 1e-9);
+    assert!(a.f64(1).unwrap() >= 0.0);
+    assert!(a.string(2).unwrap().starts_with('J') || a.string(2).unwrap().starts_with(':') || a.string(2).unwrap().starts_with('W'));
+    assert!(a.string(1).is_err(), "a double is not a string");
+    // SUMO's refusal is an error naming the object
+    match c.get_f64(id::GET_VEHICLE, id::VAR_SPEED, "nobody") {
+        Err(TraciError::Refused { object, message, .. }) => {
+            assert_eq!(object, "nobody");
+            assert!(message.contains("nobody"), "{message}");
+        }
+        other => panic!("expected a refusal, got {other:?}"),
+    }
+    // the connection still works after a refusal
+    assert!(c.time().is_ok());
+    s.shutdown().unwrap();
+}
+
+#[test]
+fn missing_inputs_and_bad_networks_are_clear_errors() {
+    let Some(bin) = cosim_common::sumo() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.net.xml");
+    std::fs::write(&bad, "<net><edge id=").unwrap();
+    let mk = |net: std::path::PathBuf| LaunchOptions {
+        binary: bin.clone(),
+        inputs: SumoInputs::Files {
+            net,
+            routes: vec![cosim_common::fixture("red.rou.xml")],
+            additional: vec![],
+        },
+        seed: 1,
+        step_s: 0.1,
+        save_rng: false,
+        log_file: dir.path().join("sumo.log"),
+    };
+    let e = Sumo::start(&mk(dir.path().join("none.net.xml"))).unwrap_err().to_string();
+    assert!(e.contains("none.net.xml") && e.contains("no such file"), "{e}");
+    let e = Sumo::start(&mk(bad)).unwrap_err().to_string();
+    assert!(e.contains("did not start") && e.contains("exited"), "{e}");
+}
