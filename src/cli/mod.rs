@@ -2,6 +2,7 @@
 
 mod baseline;
 mod config;
+mod cosim;
 mod motors;
 pub mod ocp;
 mod reproduce;
@@ -45,6 +46,8 @@ pub enum Command {
     Reproduce(reproduce::ReproduceArgs),
     /// Monte Carlo sweep over scenarios × prediction-noise configurations × seeds (shardable); `sweep merge` combines shards.
     Sweep(sweep::SweepArgs),
+    /// Live co-simulation in SUMO: the MPC drives vehicles of a running SUMO simulation over TraCI.
+    Cosim(cosim::CosimArgs),
 }
 
 /// Run a parsed command line.
@@ -60,6 +63,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Run(a) => run::run_cmd(&cfg(&a.preset)?, a),
         Command::Reproduce(a) => reproduce::run(&cfg(&a.preset)?, a),
         Command::Sweep(a) => sweep::run(&cfg(&a.preset)?, a),
+        Command::Cosim(a) => cosim::run_cmd(&cfg(&a.preset)?, a),
     }
 }
 

@@ -9,9 +9,11 @@
 //!   constant speed, constant acceleration, car-following model);
 //! - [`run`] — the co-simulation loop (controlled cars on ecodrive's plant,
 //!   everything else on SUMO's models) and its records;
-//! - [`metrics`] — per-vehicle and fleet metrics against the baseline run.
+//! - [`metrics`] — per-vehicle and fleet metrics against the baseline run;
+//! - [`plots`] — the time–space diagram and energy against penetration.
 
 pub mod metrics;
+pub mod plots;
 pub mod predict;
 pub mod run;
 pub mod signals;

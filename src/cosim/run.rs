@@ -313,7 +313,6 @@ struct Car<'a> {
 /// What SUMO says about a controlled car at a step.
 #[derive(Debug, Clone)]
 struct CarObs {
-    odo_m: f64,
     slope_rad: f64,
     allowed_mps: f64,
     leader: Option<(String, f64)>,
@@ -449,6 +448,19 @@ impl Ctx<'_> {
             );
         }
         Ok(out)
+    }
+}
+
+/// The state character of `link` during the step that starts at `t_s`:
+/// the next phase's when SUMO's switch is due at `t_s`.
+fn state_during_next_step(tn: &TlsNow, link: usize, t_s: f64) -> Option<char> {
+    if tn.next_switch_s <= t_s + 1e-6 {
+        let n = tn.logic.phases.len();
+        let cur = tn.logic.phases.get(tn.phase)?;
+        let next = cur.next.first().copied().filter(|&q| q < n).unwrap_or((tn.phase + 1) % n);
+        tn.logic.phases.get(next)?.state.chars().nth(link)
+    } else {
+        tn.state.chars().nth(link)
     }
 }
 
@@ -874,7 +886,6 @@ fn run_loop(
             }
             car.trace.max_sync_error_m = car.trace.max_sync_error_m.max((s.odo_m - car.x.d_m).abs());
             car.obs = Some(CarObs {
-                odo_m: s.odo_m,
                 slope_rad: s.slope_rad as f64,
                 allowed_mps: a.f64(j + 2).map_err(e)?,
                 leader: decode_leader(&a, j).map_err(e)?,
@@ -1071,6 +1082,12 @@ fn run_loop(
         res.mpc_s += tm.elapsed().as_secs_f64();
         for (i, plan, rec) in updates {
             let car = &mut cars[i];
+            if rec.candidates == 0 && std::env::var_os("ECODRIVE_COSIM_TRACE").is_some() {
+                eprintln!(
+                    "cosim t {t:.1} {}: no candidate; d {:.2} v {:.2} signals {:?}",
+                    car.id, car.x.d_m, car.x.v_mps, car.sc.signals
+                );
+            }
             car.plan = Some(plan);
             car.trace.updates.push(rec);
             car.force_update = false;
@@ -1161,7 +1178,13 @@ fn run_loop(
             if let Some(nt) = o.tls.first() {
                 let moved = r.next.d_m - car.x.d_m;
                 if nt.distance_m >= 0.0 && nt.distance_m < moved {
-                    match link_state(nt.state) {
+                    // SUMO switches a light at the start of a step: when the
+                    // switch is due now, the car moves under the next phase
+                    let c = tls_now
+                        .get(&nt.tls_id)
+                        .and_then(|tn| state_during_next_step(tn, nt.link_index, t))
+                        .unwrap_or(nt.state);
+                    match link_state(c) {
                         SignalState::Red => car.trace.red_crossings += 1,
                         SignalState::Yellow => car.trace.yellow_crossings += 1,
                         SignalState::Green => {}
@@ -1247,8 +1270,11 @@ fn speed_profile(ctx: &mut Ctx<'_>, veh: &str, d_m: f64, allowed: f64) -> Result
     let ri = a.i32(1).map_err(e)?.max(0) as usize;
     let lane = a.string(2).map_err(e)?;
     let pos = a.f64(3).map_err(e)?;
-    let (_, len) = ctx.lane(&lane)?;
-    let mut pairs = vec![(d_m, allowed)];
+    let (v_lane, len) = ctx.lane(&lane)?;
+    // the lane's legal limit (SUMO's allowed speed includes the driver's
+    // speed factor, which is not a limit for the controlled car)
+    let _ = allowed;
+    let mut pairs = vec![(d_m, v_lane)];
     let mut at = d_m + (len - pos).max(0.0);
     for edge in edges.iter().skip(ri + 1) {
         if at > d_m + 600.0 {
