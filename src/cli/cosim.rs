@@ -400,6 +400,14 @@ fn write_single(
             })
         }),
     )?;
+    write_csv(
+        &dir.join("signal_predictions.csv"),
+        res.controlled.values().flat_map(|c| {
+            c.signal_predictions.iter().map(move |p| {
+                (c.id.as_str(), p.t_s, p.tls.as_str(), p.link, p.fixed_time, p.predicted_s, p.actual_s.unwrap_or(f64::NAN))
+            })
+        }),
+    )?;
     std::fs::write(dir.join("report.md"), report_md(s, args))?;
     if !args.no_figures {
         if let Some(reference) = res.controlled.keys().next() {

@@ -89,6 +89,15 @@ pub struct CosimOptions {
     pub leader_look_ahead_m: f64,
 }
 
+/// The controller's options without the wall-clock cap per solve: the
+/// iteration budgets bound each update's effort, and a run then gives the
+/// same result whatever the machine's load and the thread count.
+pub fn deterministic_mpc_options() -> MpcOptions {
+    let mut o = MpcOptions::default();
+    o.solve.max_time_s = f64::INFINITY;
+    o
+}
+
 impl CosimOptions {
     /// Defaults for `inputs` with SUMO at `sumo_binary`.
     pub fn new(sumo_binary: PathBuf, inputs: SumoInputs, work_dir: PathBuf) -> Self {
@@ -104,7 +113,7 @@ impl CosimOptions {
             control: true,
             safety: true,
             emergency_decel_mps2: 6.0,
-            mpc: MpcOptions::default(),
+            mpc: deterministic_mpc_options(),
             work_dir,
             leader_look_ahead_m: 250.0,
         }
@@ -632,6 +641,7 @@ fn run_loop(
     let mut prev_colliding: HashSet<String> = HashSet::new();
     let mut prev_emergency: HashSet<String> = HashSet::new();
     let mut tls_log: HashMap<String, Vec<(f64, String)>> = HashMap::new();
+    let mut seen_tls: BTreeSet<String> = BTreeSet::new();
     let ego_set: HashSet<&str> = opts.ego.iter().map(|s| s.as_str()).collect();
     let mut egos_seen: HashSet<String> = HashSet::new();
     let ui = c.update_interval_s;
@@ -960,6 +970,10 @@ fn run_loop(
                 leads.insert(l.clone(), o);
             }
         }
+        // every light seen so far is read each step, so that the switches
+        // the predictions are checked against are all logged
+        seen_tls.extend(tls_ids.iter().cloned());
+        let tls_ids = seen_tls.clone();
         let tls_now = if tls_ids.is_empty() {
             HashMap::new()
         } else {
@@ -1242,12 +1256,16 @@ fn run_loop(
                     .then(|| log[i - 1].1.chars().nth(sp.link).map(link_state))
                     .flatten()
             };
-            let Some(now) = state_at(sp.t_s) else { continue };
+            // compared with what the prediction describes: the state from
+            // the coming step on (read one step later)
+            let Some(now) = state_at(sp.t_s + dt) else { continue };
             sp.actual_s = log
                 .iter()
-                .filter(|(ts, _)| *ts > sp.t_s + 1e-9)
+                .filter(|(ts, _)| *ts > sp.t_s + dt + 1e-9)
                 .find(|(_, st)| st.chars().nth(sp.link).map(link_state) != Some(now))
-                .map(|(ts, _)| *ts);
+                // a state read at t held during the step that ended at t:
+                // the switch (SUMO's next-switch time) was one step earlier
+                .map(|(ts, _)| *ts - dt);
         }
     }
     Ok(res)

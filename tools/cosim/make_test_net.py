@@ -80,6 +80,7 @@ CONNECTIONS = """<connections>
 """
 
 VTYPES = """  <vType id="car" vClass="passenger" length="5" minGap="2.5" accel="2.6" decel="4.5" sigma="0.5" maxSpeed="40"/>
+  <vType id="fast" vClass="passenger" length="5" minGap="2.5" accel="2.6" decel="4.5" sigma="0.5" maxSpeed="40" speedFactor="1.25"/>
   <vType id="side" vClass="passenger" length="5" minGap="2.5" accel="2.6" decel="4.5" sigma="0.5" maxSpeed="40"/>
 """
 
@@ -105,8 +106,10 @@ SCENARIOS = {
   <vehicle id="ego" type="car" route="through" depart="63" departLane="0" departSpeed="12"/>
 """,
     # A car in the left lane that must turn right at J2 cuts in ahead of the ego.
-    "cutin.rou.xml": """  <vehicle id="ego" type="car" route="through" depart="5" departLane="0" departSpeed="12"/>
-  <vehicle id="cutter" type="car" route="right2" depart="7" departLane="1" departSpeed="13.5"/>
+    # (the cutter starts 25 m ahead in the left lane and moves right in
+    # front of the ego to turn at J1)
+    "cutin.rou.xml": """  <vehicle id="ego" type="car" route="through" depart="5" departLane="0" departPos="0" departSpeed="13"/>
+  <vehicle id="cutter" type="car" route="right1" depart="5" departLane="1" departPos="25" departSpeed="13"/>
 """,
     # Mixed traffic for the CLI and the penetration tests.
     "traffic.rou.xml": """  <flow id="main" type="car" route="through" begin="0" end="240" vehsPerHour="600" departLane="best" departSpeed="max"/>
