@@ -45,14 +45,24 @@ fn pair(c: &Car, o: &CosimOptions) -> (Summary, CosimResult) {
     b.control = false;
     let base = run(&c.cfg, &c.plant, &c.sur, &b, &|_| {}).expect("baseline runs");
     let res = run(&c.cfg, &c.plant, &c.sur, o, &|_| {}).expect("co-simulation runs");
-    let (s, _, _) = summarize(&c.cfg, &c.plant, &res, &base, o.predictor.as_str(), o.seed, o.penetration);
+    let (s, _, _) = summarize(
+        &c.cfg,
+        &c.plant,
+        &res,
+        &base,
+        o.predictor.as_str(),
+        o.seed,
+        o.penetration,
+    );
     (s, res)
 }
 
 #[test]
 fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("red.rou.xml", dir.path()) else { return };
+    let Some(mut o) = options("red.rou.xml", dir.path()) else {
+        return;
+    };
     let c = car();
     o.ego = vec!["ego".into()];
     o.until_s = 130.0;
@@ -73,16 +83,29 @@ fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
     // the car arrives at J1 (fixed-time) while it is red and glides to
     // its green instead of stopping
     let ct = &res.controlled["ego"];
-    let at_j1: Vec<_> = ct.steps.iter().filter(|s| s.t_s > 30.0 && s.t_s < 45.0).collect();
-    assert!(at_j1.iter().all(|s| s.v_mps > 5.0), "no stop before the green");
-    assert!(at_j1.iter().any(|s| s.v_mps < 12.0), "it slowed for the red");
+    let at_j1: Vec<_> = ct
+        .steps
+        .iter()
+        .filter(|s| s.t_s > 30.0 && s.t_s < 45.0)
+        .collect();
+    assert!(
+        at_j1.iter().all(|s| s.v_mps > 5.0),
+        "no stop before the green"
+    );
+    assert!(
+        at_j1.iter().any(|s| s.v_mps < 12.0),
+        "it slowed for the red"
+    );
     // plant and SUMO stay in step
     assert!(e.max_sync_error_m < 1e-6, "sync {}", e.max_sync_error_m);
     // fixed-time J1: the program's switches are exact (to the 0.1 s step)
     let sp = &s.signal_prediction;
     assert!(sp.fixed_n > 10 && sp.fixed_mae_s < 0.11, "{sp:?}");
     // actuated J2: a prediction, measured
-    assert!(sp.actuated_n > 10 && sp.actuated_mae_s.is_finite(), "{sp:?}");
+    assert!(
+        sp.actuated_n > 10 && sp.actuated_mae_s.is_finite(),
+        "{sp:?}"
+    );
     // speeds never above the lane limit of 13.89 m/s
     let v_max = ct.steps.iter().map(|s| s.v_mps).fold(0.0, f64::max);
     // (the fallback car-following law of `mpc::fallback` aims at the
@@ -94,7 +117,9 @@ fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
 #[test]
 fn lead_that_turns_off_then_the_oracle_predicts_it_best() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("turn.rou.xml", dir.path()) else { return };
+    let Some(mut o) = options("turn.rou.xml", dir.path()) else {
+        return;
+    };
     let c = car();
     o.ego = vec!["ego".into()];
     o.until_s = 110.0;
@@ -109,7 +134,11 @@ fn lead_that_turns_off_then_the_oracle_predicts_it_best() {
     // it followed the lead, then drove with nobody ahead
     assert!(ct.steps.iter().any(|s| s.gap_m.is_finite()));
     assert!(ct.steps.iter().any(|s| !s.gap_m.is_finite()));
-    assert!(ct.steps.iter().filter(|s| s.gap_m.is_finite()).all(|s| s.gap_m > 0.5));
+    assert!(ct
+        .steps
+        .iter()
+        .filter(|s| s.gap_m.is_finite())
+        .all(|s| s.gap_m > 0.5));
     let rmse_ca = e.prediction_rmse_m;
     o.predictor = PredictorKind::Oracle;
     o.work_dir = dir.path().join("oracle");
@@ -133,7 +162,9 @@ fn lead_that_turns_off_then_the_oracle_predicts_it_best() {
 #[test]
 fn cut_in_ahead_of_the_controlled_car() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("cutin.rou.xml", dir.path()) else { return };
+    let Some(mut o) = options("cutin.rou.xml", dir.path()) else {
+        return;
+    };
     let c = car();
     o.ego = vec!["ego".into()];
     o.until_s = 60.0;
@@ -143,35 +174,71 @@ fn cut_in_ahead_of_the_controlled_car() {
     assert_eq!(e.collisions, 0);
     assert_eq!(s.fleet.collisions, 0);
     let ct = &res.controlled["ego"];
-    let first = ct.steps.iter().position(|s| s.gap_m.is_finite()).expect("a leader appears");
-    assert!(ct.steps[..first].iter().all(|s| !s.gap_m.is_finite()), "nobody ahead before");
-    assert!(ct.steps[first].gap_m < 40.0, "cut in close: {}", ct.steps[first].gap_m);
-    assert!(ct.steps.iter().filter(|s| s.gap_m.is_finite()).all(|s| s.gap_m > 0.5));
+    let first = ct
+        .steps
+        .iter()
+        .position(|s| s.gap_m.is_finite())
+        .expect("a leader appears");
+    assert!(
+        ct.steps[..first].iter().all(|s| !s.gap_m.is_finite()),
+        "nobody ahead before"
+    );
+    assert!(
+        ct.steps[first].gap_m < 40.0,
+        "cut in close: {}",
+        ct.steps[first].gap_m
+    );
+    assert!(ct
+        .steps
+        .iter()
+        .filter(|s| s.gap_m.is_finite())
+        .all(|s| s.gap_m > 0.5));
 }
 
 #[test]
 fn penetration_runs_are_deterministic_whatever_the_thread_count() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("traffic.rou.xml", dir.path()) else { return };
+    let Some(mut o) = options("traffic.rou.xml", dir.path()) else {
+        return;
+    };
     let c = car();
     o.penetration = 0.5;
     o.until_s = 75.0;
     o.seed = 3;
     let go = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
         pool.install(|| run(&c.cfg, &c.plant, &c.sur, &o, &|_| {}).unwrap())
     };
     let a = go(1);
     let b = go(2);
-    assert!(a.controlled.len() >= 3, "several controlled cars: {}", a.controlled.len());
-    let sel: Vec<&String> = a.vehicles.values().filter(|v| v.selected).map(|v| &v.id).collect();
+    assert!(
+        a.controlled.len() >= 3,
+        "several controlled cars: {}",
+        a.controlled.len()
+    );
+    let sel: Vec<&String> = a
+        .vehicles
+        .values()
+        .filter(|v| v.selected)
+        .map(|v| &v.id)
+        .collect();
     assert_eq!(sel, a.controlled.keys().collect::<Vec<_>>());
-    assert_eq!(a.controlled.keys().collect::<Vec<_>>(), b.controlled.keys().collect::<Vec<_>>());
+    assert_eq!(
+        a.controlled.keys().collect::<Vec<_>>(),
+        b.controlled.keys().collect::<Vec<_>>()
+    );
     for (id, ca) in &a.controlled {
         let cb = &b.controlled[id];
         // compared through their full-precision text (NaN gaps are equal)
         let key = |s: &ecodrive::cosim::run::CarStep| format!("{s:?}");
-        let first = ca.steps.iter().zip(&cb.steps).position(|(x, y)| key(x) != key(y));
+        let first = ca
+            .steps
+            .iter()
+            .zip(&cb.steps)
+            .position(|(x, y)| key(x) != key(y));
         assert!(
             first.is_none() && ca.steps.len() == cb.steps.len(),
             "{id}: steps differ first at {first:?}: {:?} vs {:?}",
@@ -180,7 +247,11 @@ fn penetration_runs_are_deterministic_whatever_the_thread_count() {
         );
     }
     for (id, va) in &a.vehicles {
-        assert_eq!(format!("{:?}", va.samples), format!("{:?}", b.vehicles[id].samples), "{id}");
+        assert_eq!(
+            format!("{:?}", va.samples),
+            format!("{:?}", b.vehicles[id].samples),
+            "{id}"
+        );
     }
     assert_eq!(a.collisions, 0);
     // a larger share controls a superset

@@ -28,9 +28,15 @@ fn start(routes: &str, seed: u64, dir: &std::path::Path) -> Option<Sumo> {
 #[test]
 fn protocol_against_real_sumo() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut s) = start("turn.rou.xml", 7, dir.path()) else { return };
+    let Some(mut s) = start("turn.rou.xml", 7, dir.path()) else {
+        return;
+    };
     assert_eq!(s.api, 22, "TraCI API of SUMO 1.28: {}", s.version);
-    assert!(s.version.contains("1.28") || s.version.contains("1_28"), "{}", s.version);
+    assert!(
+        s.version.contains("1.28") || s.version.contains("1_28"),
+        "{}",
+        s.version
+    );
     let c = &mut s.conn;
     assert_eq!(c.time().unwrap(), 0.0);
     // step to 64 s: lead (60 s), ego (63 s) and far (45 s) are on the road
@@ -38,25 +44,39 @@ fn protocol_against_real_sumo() {
     assert!((c.time().unwrap() - 64.0).abs() < 1e-9);
     c.step(0.0).unwrap();
     assert!((c.time().unwrap() - 64.1).abs() < 1e-9, "one 0.1 s step");
-    let ids = c
-        .get_string_list(id::GET_VEHICLE, id::ID_LIST, "")
-        .unwrap();
+    let ids = c.get_string_list(id::GET_VEHICLE, id::ID_LIST, "").unwrap();
     for v in ["lead", "ego", "far"] {
         assert!(ids.contains(&v.to_string()), "{v} in {ids:?}");
     }
     // typed getters
     let v = c.get_f64(id::GET_VEHICLE, id::VAR_SPEED, "ego").unwrap();
     assert!(v > 5.0 && v < 15.0, "speed {v}");
-    assert_eq!(c.get_string(id::GET_VEHICLE, id::VAR_ROAD_ID, "ego").unwrap(), "W_J1");
-    assert_eq!(c.get_string(id::GET_VEHICLE, id::VAR_TYPE, "ego").unwrap(), "car");
-    let edges = c.get_string_list(id::GET_VEHICLE, id::VAR_EDGES, "lead").unwrap();
+    assert_eq!(
+        c.get_string(id::GET_VEHICLE, id::VAR_ROAD_ID, "ego")
+            .unwrap(),
+        "W_J1"
+    );
+    assert_eq!(
+        c.get_string(id::GET_VEHICLE, id::VAR_TYPE, "ego").unwrap(),
+        "car"
+    );
+    let edges = c
+        .get_string_list(id::GET_VEHICLE, id::VAR_EDGES, "lead")
+        .unwrap();
     assert_eq!(edges, vec!["W_J1".to_string(), "J1_S1".to_string()]);
-    let pos_ego = c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "ego").unwrap();
-    let pos_lead = c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "lead").unwrap();
+    let pos_ego = c
+        .get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "ego")
+        .unwrap();
+    let pos_lead = c
+        .get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "lead")
+        .unwrap();
     // leader: the lead, at (pos_lead − length) − pos_ego − minGap
     let (l, dist) = c.leader("ego", 300.0).unwrap().expect("a leader");
     assert_eq!(l, "lead");
-    assert!((dist - (pos_lead - 5.0 - pos_ego - 2.5)).abs() < 1e-6, "dist {dist}");
+    assert!(
+        (dist - (pos_lead - 5.0 - pos_ego - 2.5)).abs() < 1e-6,
+        "dist {dist}"
+    );
     // next TLS: J1 ahead at the end of W_J1 (400 m lane minus junction)
     let tls = c.next_tls("ego").unwrap();
     assert_eq!(tls[0].tls_id, "J1");
@@ -82,25 +102,43 @@ fn protocol_against_real_sumo() {
     // a lane's shape and speed
     let shape = c.lane_shape("W_J1_0").unwrap();
     assert!(shape.len() >= 2);
-    assert_eq!(c.get_f64(id::GET_LANE, id::VAR_MAXSPEED, "W_J1_0").unwrap(), 13.89);
+    assert_eq!(
+        c.get_f64(id::GET_LANE, id::VAR_MAXSPEED, "W_J1_0").unwrap(),
+        13.89
+    );
     // set speed with speed mode 0: followed exactly (Euler: x += v·dt)
     c.set_speed_mode("ego", 0).unwrap();
     c.set_speed("ego", 3.0).unwrap();
     let odo0 = c.get_f64(id::GET_VEHICLE, id::VAR_DISTANCE, "ego").unwrap();
     c.step(0.0).unwrap();
-    assert_eq!(c.get_f64(id::GET_VEHICLE, id::VAR_SPEED, "ego").unwrap(), 3.0);
+    assert_eq!(
+        c.get_f64(id::GET_VEHICLE, id::VAR_SPEED, "ego").unwrap(),
+        3.0
+    );
     let odo1 = c.get_f64(id::GET_VEHICLE, id::VAR_DISTANCE, "ego").unwrap();
     assert!((odo1 - odo0 - 0.3).abs() < 1e-9, "moved {}", odo1 - odo0);
     // state save/load restores time and positions
     let path = dir.path().join("state.xml").display().to_string();
     c.save_state(&path).unwrap();
     let t_save = c.time().unwrap();
-    let x_save = c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far").unwrap();
+    let x_save = c
+        .get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far")
+        .unwrap();
     c.step(t_save + 5.0).unwrap();
-    assert!(c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far").unwrap() != x_save);
+    assert!(
+        c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far")
+            .unwrap()
+            != x_save
+    );
     c.load_state(&path).unwrap();
     assert!((c.time().unwrap() - t_save).abs() < 1e-9);
-    assert!((c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far").unwrap() - x_save).abs() < 1e-6);
+    assert!(
+        (c.get_f64(id::GET_VEHICLE, id::VAR_LANEPOSITION, "far")
+            .unwrap()
+            - x_save)
+            .abs()
+            < 1e-6
+    );
     // a batch: one round trip, answers in order
     let rt = c.round_trips;
     let mut b = Batch::new();
@@ -111,11 +149,17 @@ fn protocol_against_real_sumo() {
     assert_eq!(c.round_trips, rt + 1);
     assert!((a.f64(0).unwrap() - t_save).abs() < 1e-9);
     assert!(a.f64(1).unwrap() >= 0.0);
-    assert!(a.string(2).unwrap().starts_with('J') || a.string(2).unwrap().starts_with(':') || a.string(2).unwrap().starts_with('W'));
+    assert!(
+        a.string(2).unwrap().starts_with('J')
+            || a.string(2).unwrap().starts_with(':')
+            || a.string(2).unwrap().starts_with('W')
+    );
     assert!(a.string(1).is_err(), "a double is not a string");
     // SUMO's refusal is an error naming the object
     match c.get_f64(id::GET_VEHICLE, id::VAR_SPEED, "nobody") {
-        Err(TraciError::Refused { object, message, .. }) => {
+        Err(TraciError::Refused {
+            object, message, ..
+        }) => {
             assert_eq!(object, "nobody");
             assert!(message.contains("nobody"), "{message}");
         }
@@ -128,7 +172,9 @@ fn protocol_against_real_sumo() {
 
 #[test]
 fn missing_inputs_and_bad_networks_are_clear_errors() {
-    let Some(bin) = cosim_common::sumo() else { return };
+    let Some(bin) = cosim_common::sumo() else {
+        return;
+    };
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.net.xml");
     std::fs::write(&bad, "<net><edge id=").unwrap();
@@ -144,8 +190,13 @@ fn missing_inputs_and_bad_networks_are_clear_errors() {
         save_rng: false,
         log_file: dir.path().join("sumo.log"),
     };
-    let e = Sumo::start(&mk(dir.path().join("none.net.xml"))).unwrap_err().to_string();
-    assert!(e.contains("none.net.xml") && e.contains("no such file"), "{e}");
+    let e = Sumo::start(&mk(dir.path().join("none.net.xml")))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("none.net.xml") && e.contains("no such file"),
+        "{e}"
+    );
     let e = Sumo::start(&mk(bad)).unwrap_err().to_string();
     assert!(e.contains("did not start") && e.contains("exited"), "{e}");
 }

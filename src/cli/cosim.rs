@@ -79,8 +79,10 @@ fn inputs(a: &CosimArgs) -> anyhow::Result<SumoInputs> {
 fn progress_bar(label: &str, begin: f64, until: f64) -> indicatif::ProgressBar {
     let pb = indicatif::ProgressBar::new(((until - begin).max(1.0)) as u64);
     pb.set_style(
-        indicatif::ProgressStyle::with_template("{msg:>28} [{bar:30}] {pos}/{len} s simulated, {elapsed}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        indicatif::ProgressStyle::with_template(
+            "{msg:>28} [{bar:30}] {pos}/{len} s simulated, {elapsed}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     pb.set_message(label.to_string());
     pb
@@ -94,13 +96,19 @@ fn one_run(
     label: &str,
 ) -> anyhow::Result<CosimResult> {
     let pb = progress_bar(label, 0.0, opts.until_s.min(1e6));
-    let res = run(cfg, plant, sur, opts, &|t| pb.set_position(t.max(0.0) as u64));
+    let res = run(cfg, plant, sur, opts, &|t| {
+        pb.set_position(t.max(0.0) as u64)
+    });
     pb.finish_and_clear();
     Ok(res?)
 }
 
-fn write_csv<T: serde::Serialize>(path: &Path, rows: impl IntoIterator<Item = T>) -> anyhow::Result<()> {
-    let mut w = csv::Writer::from_path(path).with_context(|| format!("writing {}", path.display()))?;
+fn write_csv<T: serde::Serialize>(
+    path: &Path,
+    rows: impl IntoIterator<Item = T>,
+) -> anyhow::Result<()> {
+    let mut w =
+        csv::Writer::from_path(path).with_context(|| format!("writing {}", path.display()))?;
     for r in rows {
         w.serialize(r)?;
     }
@@ -138,11 +146,21 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
         "SUMO {} · seed {} · predictor `{}` · {:.0} s simulated · {} vehicles, {} controlled\n",
         s.sumo_version, s.seed, s.predictor, s.simulated_s, s.fleet.vehicles, s.fleet.controlled
     );
-    let _ = writeln!(r, "Command: `ecodrive cosim {}`\n", std::env::args().skip(2).collect::<Vec<_>>().join(" "));
+    let _ = writeln!(
+        r,
+        "Command: `ecodrive cosim {}`\n",
+        std::env::args().skip(2).collect::<Vec<_>>().join(" ")
+    );
     let _ = args;
-    let _ = writeln!(r, "## Controlled cars (against the same vehicle driven by SUMO, same seed)\n");
+    let _ = writeln!(
+        r,
+        "## Controlled cars (against the same vehicle driven by SUMO, same seed)\n"
+    );
     let _ = writeln!(r, "| id | R_SOC % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
-    let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(
+        r,
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    );
     for c in &s.controlled {
         let _ = writeln!(
             r,
@@ -155,23 +173,78 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
     let f = &s.fleet;
     let _ = writeln!(r, "\n## Fleet\n");
     let _ = writeln!(r, "| | this run | baseline |\n|---|---|---|");
-    let _ = writeln!(r, "| Wh/km, all vehicles | {:.1} | {:.1} |", f.wh_per_km, f.baseline_wh_per_km);
-    let _ = writeln!(r, "| Wh/km, controlled cars | {:.1} | {:.1} |", f.controlled_wh_per_km, f.controlled_baseline_wh_per_km);
-    let _ = writeln!(r, "| Wh/km, SUMO-driven vehicles | {:.1} | {:.1} |", f.uncontrolled_wh_per_km, f.uncontrolled_baseline_wh_per_km);
-    let _ = writeln!(r, "| mean travel time (arrived in both), s | {:.1} | {:.1} |", f.travel_time_mean_s, f.baseline_travel_time_mean_s);
-    let _ = writeln!(r, "| stops per vehicle | {:.2} | {:.2} |", f.stops_mean, f.baseline_stops_mean);
-    let _ = writeln!(r, "| arrived (throughput) | {} | {} |", f.arrived, f.baseline_arrived);
-    let _ = writeln!(r, "| collisions (SUMO) | {} | {} |", f.collisions, f.baseline_collisions);
-    let _ = writeln!(r, "| teleports (SUMO) | {} | {} |", f.teleports, f.baseline_teleports);
-    let _ = writeln!(r, "| emergency braking (SUMO) | {} | {} |", f.emergency_brakes, f.baseline_emergency_brakes);
+    let _ = writeln!(
+        r,
+        "| Wh/km, all vehicles | {:.1} | {:.1} |",
+        f.wh_per_km, f.baseline_wh_per_km
+    );
+    let _ = writeln!(
+        r,
+        "| Wh/km, controlled cars | {:.1} | {:.1} |",
+        f.controlled_wh_per_km, f.controlled_baseline_wh_per_km
+    );
+    let _ = writeln!(
+        r,
+        "| Wh/km, SUMO-driven vehicles | {:.1} | {:.1} |",
+        f.uncontrolled_wh_per_km, f.uncontrolled_baseline_wh_per_km
+    );
+    let _ = writeln!(
+        r,
+        "| mean travel time (arrived in both), s | {:.1} | {:.1} |",
+        f.travel_time_mean_s, f.baseline_travel_time_mean_s
+    );
+    let _ = writeln!(
+        r,
+        "| stops per vehicle | {:.2} | {:.2} |",
+        f.stops_mean, f.baseline_stops_mean
+    );
+    let _ = writeln!(
+        r,
+        "| arrived (throughput) | {} | {} |",
+        f.arrived, f.baseline_arrived
+    );
+    let _ = writeln!(
+        r,
+        "| collisions (SUMO) | {} | {} |",
+        f.collisions, f.baseline_collisions
+    );
+    let _ = writeln!(
+        r,
+        "| teleports (SUMO) | {} | {} |",
+        f.teleports, f.baseline_teleports
+    );
+    let _ = writeln!(
+        r,
+        "| emergency braking (SUMO) | {} | {} |",
+        f.emergency_brakes, f.baseline_emergency_brakes
+    );
     let fo = &s.followers;
-    let _ = writeln!(r, "\n## Vehicles that followed a controlled car ({})\n", fo.vehicles);
+    let _ = writeln!(
+        r,
+        "\n## Vehicles that followed a controlled car ({})\n",
+        fo.vehicles
+    );
     let _ = writeln!(r, "| | this run | baseline |\n|---|---|---|");
-    let _ = writeln!(r, "| Wh/km | {:.1} | {:.1} |", fo.wh_per_km, fo.baseline_wh_per_km);
-    let _ = writeln!(r, "| mean travel time, s | {:.1} | {:.1} |", fo.travel_time_mean_s, fo.baseline_travel_time_mean_s);
-    let _ = writeln!(r, "| stops per vehicle | {:.2} | {:.2} |", fo.stops_mean, fo.baseline_stops_mean);
+    let _ = writeln!(
+        r,
+        "| Wh/km | {:.1} | {:.1} |",
+        fo.wh_per_km, fo.baseline_wh_per_km
+    );
+    let _ = writeln!(
+        r,
+        "| mean travel time, s | {:.1} | {:.1} |",
+        fo.travel_time_mean_s, fo.baseline_travel_time_mean_s
+    );
+    let _ = writeln!(
+        r,
+        "| stops per vehicle | {:.2} | {:.2} |",
+        fo.stops_mean, fo.baseline_stops_mean
+    );
     let sp = &s.signal_prediction;
-    let _ = writeln!(r, "\n## Signal predictions (first signal ahead, next change)\n");
+    let _ = writeln!(
+        r,
+        "\n## Signal predictions (first signal ahead, next change)\n"
+    );
     let _ = writeln!(r, "fixed-time: {} predictions, mean |error| {:.2} s; actuated: {} predictions, mean |error| {:.2} s, bias {:.2} s (negative: the switch came later than predicted).\n", sp.fixed_n, sp.fixed_mae_s, sp.actuated_n, sp.actuated_mae_s, sp.actuated_bias_s);
     let t = &s.timing;
     let _ = writeln!(r, "## Timing\n\nwall {:.1} s · TraCI {:.1} s ({:.3} ms per step, {} round trips) · MPC {:.1} s · oracle look-aheads {:.1} s · {} steps\n", t.wall_s, t.traci_s, t.traci_per_step_ms, t.round_trips, t.mpc_s, t.oracle_s, t.steps);
@@ -194,14 +267,18 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
     if args.seeds == 0 {
         bail!("--seeds: expected at least 1");
     }
-    if !(args.until > 0.0) {
-        bail!("--until: expected a positive end time, found {}", args.until);
+    if args.until.is_nan() || args.until <= 0.0 {
+        bail!(
+            "--until: expected a positive end time, found {}",
+            args.until
+        );
     }
     let plant = Plant::from_config(cfg)?;
     let sur = plant
         .drivetrain
         .fit_surrogates(&cfg.surrogate, cfg.controller.v_max_mps);
-    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
     let mut base_opts = CosimOptions::new(sumo, inputs, args.out.clone());
     base_opts.until_s = args.until;
     base_opts.ego = args.ego.clone();
@@ -217,11 +294,26 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
         b.control = false;
         let base = one_run(cfg, &plant, &sur, &b, "baseline (SUMO drives)")?;
         let res = one_run(cfg, &plant, &sur, &o, "co-simulation")?;
-        let (s, vm, bm) = summarize(cfg, &plant, &res, &base, args.predictor.as_str(), args.seed, p);
+        let (s, vm, bm) = summarize(
+            cfg,
+            &plant,
+            &res,
+            &base,
+            args.predictor.as_str(),
+            args.seed,
+            p,
+        );
         write_single(&args, &res, &s, &vm, &bm)?;
         print_summary(&s);
-        let ok = s.controlled.iter().all(|c| c.collisions == 0 && c.red_crossings == 0);
-        return Ok(if ok { ExitCode::SUCCESS } else { ExitCode::from(1) });
+        let ok = s
+            .controlled
+            .iter()
+            .all(|c| c.collisions == 0 && c.red_crossings == 0);
+        return Ok(if ok {
+            ExitCode::SUCCESS
+        } else {
+            ExitCode::from(1)
+        });
     }
     // the penetration study
     let mut pens = args.penetration.clone();
@@ -241,11 +333,18 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
             o.seed = seed;
             o.penetration = p;
             if p == 0.0 && args.ego.is_empty() {
-                let (sm, _, _) = summarize(cfg, &plant, &base, &base, args.predictor.as_str(), seed, p);
+                let (sm, _, _) =
+                    summarize(cfg, &plant, &base, &base, args.predictor.as_str(), seed, p);
                 per_seed.push((p, seed, sm));
                 continue;
             }
-            let res = one_run(cfg, &plant, &sur, &o, &format!("seed {seed}: {:.0} %", 100.0 * p))?;
+            let res = one_run(
+                cfg,
+                &plant,
+                &sur,
+                &o,
+                &format!("seed {seed}: {:.0} %", 100.0 * p),
+            )?;
             let (sm, _, _) = summarize(cfg, &plant, &res, &base, args.predictor.as_str(), seed, p);
             eprintln!(
                 "seed {seed} penetration {:>5.1} %: {} controlled, fleet {:.1} Wh/km (baseline {:.1}), collisions {}, red crossings {}",
@@ -282,7 +381,11 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
                 stops_mean: m(|s| s.fleet.stops_mean),
                 arrived: m(|s| s.fleet.arrived as f64),
                 collisions: sel.iter().map(|s| s.fleet.collisions).sum(),
-                red_crossings: sel.iter().flat_map(|s| s.controlled.iter()).map(|c| c.red_crossings).sum(),
+                red_crossings: sel
+                    .iter()
+                    .flat_map(|s| s.controlled.iter())
+                    .map(|c| c.red_crossings)
+                    .sum(),
                 teleports: sel.iter().map(|s| s.fleet.teleports).sum(),
             }
         })
@@ -290,14 +393,38 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
     write_csv(&args.out.join("penetration.csv"), &rows)?;
     let sj = args.out.join("penetration.json");
     let runs: Vec<&Summary> = per_seed.iter().map(|r| &r.2).collect();
-    std::fs::write(&sj, serde_json::to_string_pretty(&serde_json::json!({"rows": rows, "runs": runs}))?)
-        .with_context(|| format!("writing {}", sj.display()))?;
+    std::fs::write(
+        &sj,
+        serde_json::to_string_pretty(&serde_json::json!({"rows": rows, "runs": runs}))?,
+    )
+    .with_context(|| format!("writing {}", sj.display()))?;
     let mut md = String::from("# Penetration study\n\n");
-    let _ = writeln!(md, "Predictor `{}`, seeds {}…{}, controlled type `{}`.\n", args.predictor.as_str(), args.seed, args.seed + args.seeds - 1, args.controlled_type);
+    let _ = writeln!(
+        md,
+        "Predictor `{}`, seeds {}…{}, controlled type `{}`.\n",
+        args.predictor.as_str(),
+        args.seed,
+        args.seed + args.seeds - 1,
+        args.controlled_type
+    );
     let _ = writeln!(md, "| penetration | controlled | fleet Wh/km | controlled Wh/km | SUMO-driven Wh/km | travel time s | stops/veh | arrived | collisions | red crossings | teleports |");
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
     for r in &rows {
-        let _ = writeln!(md, "| {:.0} % | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {} | {} | {} |", 100.0 * r.penetration, r.controlled, r.fleet_wh_per_km, r.controlled_wh_per_km, r.uncontrolled_wh_per_km, r.travel_time_mean_s, r.stops_mean, r.arrived, r.collisions, r.red_crossings, r.teleports);
+        let _ = writeln!(
+            md,
+            "| {:.0} % | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {} | {} | {} |",
+            100.0 * r.penetration,
+            r.controlled,
+            r.fleet_wh_per_km,
+            r.controlled_wh_per_km,
+            r.uncontrolled_wh_per_km,
+            r.travel_time_mean_s,
+            r.stops_mean,
+            r.arrived,
+            r.collisions,
+            r.red_crossings,
+            r.teleports
+        );
     }
     std::fs::write(args.out.join("report.md"), &md)?;
     print!("{md}");
@@ -316,7 +443,8 @@ fn write_single(
 ) -> anyhow::Result<()> {
     let dir = &args.out;
     let sj = dir.join("summary.json");
-    std::fs::write(&sj, serde_json::to_string_pretty(s)?).with_context(|| format!("writing {}", sj.display()))?;
+    std::fs::write(&sj, serde_json::to_string_pretty(s)?)
+        .with_context(|| format!("writing {}", sj.display()))?;
     let rows: Vec<VehicleRow<'_>> = vm
         .iter()
         .map(|m| {
@@ -404,7 +532,15 @@ fn write_single(
         &dir.join("signal_predictions.csv"),
         res.controlled.values().flat_map(|c| {
             c.signal_predictions.iter().map(move |p| {
-                (c.id.as_str(), p.t_s, p.tls.as_str(), p.link, p.fixed_time, p.predicted_s, p.actual_s.unwrap_or(f64::NAN))
+                (
+                    c.id.as_str(),
+                    p.t_s,
+                    p.tls.as_str(),
+                    p.link,
+                    p.fixed_time,
+                    p.predicted_s,
+                    p.actual_s.unwrap_or(f64::NAN),
+                )
             })
         }),
     )?;

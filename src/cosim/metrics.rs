@@ -68,7 +68,13 @@ fn stops(v: impl Iterator<Item = f64>) -> usize {
 
 /// Energy (Wh) and final SOC of an uncontrolled vehicle's trace up to
 /// `max_distance_m` of its odometer.
-fn trace_energy(cfg: &VehicleConfig, plant: &Plant, tr: &VehicleTrace, dt: f64, max_distance_m: f64) -> (f64, f64, f64) {
+fn trace_energy(
+    cfg: &VehicleConfig,
+    plant: &Plant,
+    tr: &VehicleTrace,
+    dt: f64,
+    max_distance_m: f64,
+) -> (f64, f64, f64) {
     let odo0 = tr.samples.first().map_or(0.0, |s| s.odo_m);
     let end = tr
         .samples
@@ -81,12 +87,23 @@ fn trace_energy(cfg: &VehicleConfig, plant: &Plant, tr: &VehicleTrace, dt: f64, 
     }
     let v: Vec<f64> = s.iter().map(|x| x.v_mps).collect();
     let g: Vec<f64> = s.iter().map(|x| x.slope_rad as f64).collect();
-    let (e, _) = evaluate_trace(plant, &v, dt, Some(&g), cfg.simulation.soc0, SplitRule::Rule);
+    let (e, _) = evaluate_trace(
+        plant,
+        &v,
+        dt,
+        Some(&g),
+        cfg.simulation.soc0,
+        SplitRule::Rule,
+    );
     (e.kwh * 1000.0, e.final_soc, s[s.len() - 1].odo_m - odo0)
 }
 
 /// Per-vehicle metrics of a run.
-pub fn vehicle_metrics(cfg: &VehicleConfig, plant: &Plant, res: &CosimResult) -> Vec<VehicleMetrics> {
+pub fn vehicle_metrics(
+    cfg: &VehicleConfig,
+    plant: &Plant,
+    res: &CosimResult,
+) -> Vec<VehicleMetrics> {
     let dt = res.dt_s;
     let controlled: BTreeSet<&String> = res.controlled.keys().collect();
     res.vehicles
@@ -99,7 +116,11 @@ pub fn vehicle_metrics(cfg: &VehicleConfig, plant: &Plant, res: &CosimResult) ->
                         (Some(a), Some(b)) => b.d_m + b.v_mps * dt - a.d_m,
                         _ => 0.0,
                     };
-                    (wh, ct.steps.last().map_or(cfg.simulation.soc0, |s| s.soc), d)
+                    (
+                        wh,
+                        ct.steps.last().map_or(cfg.simulation.soc0, |s| s.soc),
+                        d,
+                    )
                 }
                 None => trace_energy(cfg, plant, tr, dt, f64::INFINITY),
             };
@@ -113,7 +134,11 @@ pub fn vehicle_metrics(cfg: &VehicleConfig, plant: &Plant, res: &CosimResult) ->
                 travel_time_s: tt,
                 distance_m: dist,
                 wh,
-                wh_per_km: if dist > 1.0 { wh / (dist / 1000.0) } else { f64::NAN },
+                wh_per_km: if dist > 1.0 {
+                    wh / (dist / 1000.0)
+                } else {
+                    f64::NAN
+                },
                 soc_end,
                 stops: stops(tr.samples.iter().map(|s| s.v_mps)),
                 followed_controlled: !controlled.is_empty()
@@ -336,7 +361,9 @@ fn per_km<'a>(v: impl Iterator<Item = &'a VehicleMetrics>) -> f64 {
 /// RMSE of each prediction of a controlled car against what the predicted
 /// lead then did (its odometer in SUMO), m.
 pub fn prediction_errors(res: &CosimResult, car: &str) -> Vec<f64> {
-    let Some(ct) = res.controlled.get(car) else { return Vec::new() };
+    let Some(ct) = res.controlled.get(car) else {
+        return Vec::new();
+    };
     let dt = res.dt_s;
     ct.predictions
         .iter()
@@ -373,7 +400,10 @@ pub fn summarize(
     let dt = run.dt_s;
     let mut controlled = Vec::new();
     for (id, ct) in &run.controlled {
-        let m = vm.iter().find(|m| &m.id == id).expect("controlled car has metrics");
+        let m = vm
+            .iter()
+            .find(|m| &m.id == id)
+            .expect("controlled car has metrics");
         let b = bmap.get(id.as_str());
         let base_tr = base.vehicles.get(id);
         let common = b.map_or(m.distance_m, |b| b.distance_m.min(m.distance_m));
@@ -388,15 +418,25 @@ pub fn summarize(
             wh_c += s.p_bat_w * dt / 3600.0;
             soc_c = s.soc;
         }
-        let (wh_b, soc_b, dist_b) = base_tr.map_or((f64::NAN, f64::NAN, 0.0), |tr| trace_energy(cfg, plant, tr, dt, common));
+        let (wh_b, soc_b, dist_b) = base_tr.map_or((f64::NAN, f64::NAN, 0.0), |tr| {
+            trace_energy(cfg, plant, tr, dt, common)
+        });
         let r_soc = 100.0 * (soc_c - soc_b) / (soc0 - soc_b);
         let errs = prediction_errors(run, id);
         let tr = &run.vehicles[id];
         controlled.push(ControlledSummary {
             id: id.clone(),
             r_soc_pct: r_soc,
-            wh_per_km: if common > 1.0 { wh_c / (common / 1000.0) } else { f64::NAN },
-            baseline_wh_per_km: if dist_b > 1.0 { wh_b / (dist_b / 1000.0) } else { f64::NAN },
+            wh_per_km: if common > 1.0 {
+                wh_c / (common / 1000.0)
+            } else {
+                f64::NAN
+            },
+            baseline_wh_per_km: if dist_b > 1.0 {
+                wh_b / (dist_b / 1000.0)
+            } else {
+                f64::NAN
+            },
             collisions: tr.collisions,
             red_crossings: ct.red_crossings,
             yellow_crossings: ct.yellow_crossings,
@@ -407,7 +447,11 @@ pub fn summarize(
             stops: m.stops,
             baseline_stops: b.map_or(0, |b| b.stops),
             updates: ct.updates.len(),
-            fallbacks: ct.updates.iter().filter(|u| u.source != PlanSource::Mpc).count(),
+            fallbacks: ct
+                .updates
+                .iter()
+                .filter(|u| u.source != PlanSource::Mpc)
+                .count(),
             safety_interventions: ct.safety_events,
             leader_changes: ct.leader_changes,
             leaders: ct.leaders.clone(),
@@ -441,14 +485,21 @@ pub fn summarize(
         vehicles: vm.len(),
         controlled: run.controlled.len(),
         controlled_wh_per_km: per_km(vm.iter().filter(|m| m.controlled)),
-        controlled_baseline_wh_per_km: per_km(bm.iter().filter(|m| ctl_ids.contains(m.id.as_str()))),
+        controlled_baseline_wh_per_km: per_km(
+            bm.iter().filter(|m| ctl_ids.contains(m.id.as_str())),
+        ),
         uncontrolled_wh_per_km: per_km(vm.iter().filter(|m| !m.controlled)),
-        uncontrolled_baseline_wh_per_km: per_km(bm.iter().filter(|m| !ctl_ids.contains(m.id.as_str()))),
+        uncontrolled_baseline_wh_per_km: per_km(
+            bm.iter().filter(|m| !ctl_ids.contains(m.id.as_str())),
+        ),
         stops_mean: mean(vm.iter().map(|m| m.stops as f64)),
         baseline_stops_mean: mean(bm.iter().map(|m| m.stops as f64)),
     };
     let fol: Vec<&VehicleMetrics> = vm.iter().filter(|m| m.followed_controlled).collect();
-    let fol_b: Vec<&VehicleMetrics> = fol.iter().filter_map(|m| bmap.get(m.id.as_str()).copied()).collect();
+    let fol_b: Vec<&VehicleMetrics> = fol
+        .iter()
+        .filter_map(|m| bmap.get(m.id.as_str()).copied())
+        .collect();
     let fol_both: Vec<(&VehicleMetrics, &VehicleMetrics)> = both
         .iter()
         .filter(|(m, _)| m.followed_controlled)

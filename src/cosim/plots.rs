@@ -11,8 +11,13 @@ use std::path::Path;
 /// its route: the route axis of the time–space diagram.
 pub fn route_axis(res: &CosimResult, reference: &str) -> HashMap<u32, f64> {
     let mut axis = HashMap::new();
-    let Some(tr) = res.vehicles.get(reference) else { return axis };
-    let odo0 = tr.samples.first().map_or(0.0, |s| s.odo_m - s.lane_pos_m as f64);
+    let Some(tr) = res.vehicles.get(reference) else {
+        return axis;
+    };
+    let odo0 = tr
+        .samples
+        .first()
+        .map_or(0.0, |s| s.odo_m - s.lane_pos_m as f64);
     for s in &tr.samples {
         axis.entry(s.edge)
             .or_insert(s.odo_m - s.lane_pos_m as f64 - odo0);
@@ -22,7 +27,12 @@ pub fn route_axis(res: &CosimResult, reference: &str) -> HashMap<u32, f64> {
 
 /// The time–space diagram: every vehicle on the reference vehicle's route
 /// (grey), the controlled cars highlighted.
-pub fn time_space(res: &CosimResult, reference: &str, title: &str, path: &Path) -> Result<(), PlotError> {
+pub fn time_space(
+    res: &CosimResult,
+    reference: &str,
+    title: &str,
+    path: &Path,
+) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
     let axis = route_axis(res, reference);
@@ -83,8 +93,9 @@ pub fn time_space(res: &CosimResult, reference: &str, title: &str, path: &Path) 
             .draw_series(LineSeries::new(pts.iter().copied(), grey.stroke_width(1)))
             .map_err(|e| err(&e))?;
         if first.0 && !ctl {
-            s.label("SUMO-driven vehicle")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(2)));
+            s.label("SUMO-driven vehicle").legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(2))
+            });
             first.0 = false;
         }
     }
@@ -93,8 +104,9 @@ pub fn time_space(res: &CosimResult, reference: &str, title: &str, path: &Path) 
             .draw_series(LineSeries::new(pts.iter().copied(), orange.stroke_width(3)))
             .map_err(|e| err(&e))?;
         if first.1 {
-            s.label("ecodrive-controlled car")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], orange.stroke_width(3)));
+            s.label("ecodrive-controlled car").legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], orange.stroke_width(3))
+            });
             first.1 = false;
         }
     }
@@ -147,10 +159,22 @@ pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), Pl
     let (l, r) = root.split_horizontally(720);
     let vals = rows
         .iter()
-        .flat_map(|r| [r.fleet_wh_per_km, r.controlled_wh_per_km, r.uncontrolled_wh_per_km])
+        .flat_map(|r| {
+            [
+                r.fleet_wh_per_km,
+                r.controlled_wh_per_km,
+                r.uncontrolled_wh_per_km,
+            ]
+        })
         .filter(|v| v.is_finite());
-    let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
-    let (lo, hi) = if lo.is_finite() { (lo * 0.9, hi * 1.08) } else { (0.0, 1.0) };
+    let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    let (lo, hi) = if lo.is_finite() {
+        (lo * 0.9, hi * 1.08)
+    } else {
+        (0.0, 1.0)
+    };
     let mut ch = ChartBuilder::on(&l)
         .caption("Energy against CAV penetration", ("sans-serif", 20))
         .margin(15)
@@ -168,8 +192,12 @@ pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), Pl
     type Get = fn(&PenetrationRow) -> f64;
     let series: [(&str, RGBColor, Get); 3] = [
         ("fleet", BLACK, |r| r.fleet_wh_per_km),
-        ("controlled cars", RGBColor(220, 90, 0), |r| r.controlled_wh_per_km),
-        ("SUMO-driven vehicles", RGBColor(20, 60, 200), |r| r.uncontrolled_wh_per_km),
+        ("controlled cars", RGBColor(220, 90, 0), |r| {
+            r.controlled_wh_per_km
+        }),
+        ("SUMO-driven vehicles", RGBColor(20, 60, 200), |r| {
+            r.uncontrolled_wh_per_km
+        }),
     ];
     for (name, color, get) in series {
         let pts: Vec<(f64, f64)> = rows
@@ -180,7 +208,9 @@ pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), Pl
         ch.draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
             .map_err(|e| err(&e))?
             .label(name)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
         ch.draw_series(pts.iter().map(|p| Circle::new(*p, 4, color.filled())))
             .map_err(|e| err(&e))?;
     }
@@ -196,8 +226,16 @@ pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), Pl
         .map(|r| (r.penetration, r.travel_time_mean_s))
         .filter(|p| p.1.is_finite())
         .collect();
-    let (a, b) = tt.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
-    let (a, b) = if a.is_finite() { (a * 0.95, b * 1.05) } else { (0.0, 1.0) };
+    let (a, b) = tt
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let (a, b) = if a.is_finite() {
+        (a * 0.95, b * 1.05)
+    } else {
+        (0.0, 1.0)
+    };
     let mut ch = ChartBuilder::on(&r)
         .caption("Mean travel time", ("sans-serif", 20))
         .margin(15)

@@ -127,6 +127,7 @@ fn idm(p: &IdmParams, v: f64, v0: f64, gap: f64, v_lead: f64) -> f64 {
 /// treats a stop line whose signal is not green when it would reach it as
 /// a stopped vehicle, if it can still stop there at `p.b`. Returns the
 /// front positions, speeds and accelerations, k = 0..n.
+#[allow(clippy::too_many_arguments)]
 pub fn model_trajectory(
     p: &IdmParams,
     front0_m: f64,
@@ -201,6 +202,7 @@ pub fn model(lead: &LeadNow, t0_s: f64, n: usize, dt_s: f64) -> Prediction {
 /// state (desired speed `v_des_mps`, stopping for the signals ahead). It
 /// keeps the controller's far-gap band satisfiable without pulling the car
 /// through a red light.
+#[allow(clippy::too_many_arguments)]
 pub fn free_road(
     d0_m: f64,
     v0_mps: f64,
@@ -289,7 +291,11 @@ mod tests {
         let p = model(&l, 0.0, 250, 0.1);
         let front: Vec<f64> = p.rear_m.iter().map(|r| r + 5.0).collect();
         // never past the line before the green at t = 30 s (k = 300 > n):
-        assert!(front.iter().all(|&f| f <= 120.0 + 1e-6), "max {:?}", front.iter().cloned().fold(0.0, f64::max));
+        assert!(
+            front.iter().all(|&f| f <= 120.0 + 1e-6),
+            "max {:?}",
+            front.iter().cloned().fold(0.0, f64::max)
+        );
         assert!(p.v_mps[250] < 0.5, "stopped at the line: {}", p.v_mps[250]);
         // with the green from t = 5 s it drives through
         let mut g = red_then_green;

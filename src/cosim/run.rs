@@ -44,9 +44,7 @@ use crate::mpc::build::Measured;
 use crate::mpc::fallback::car_following_input;
 use crate::mpc::prediction::Prediction;
 use crate::mpc::{Mpc, MpcOptions, Plan, PlanSource, UpdateRecord};
-use crate::scenario::{
-    LeadSample, Metadata, RouteProfile, Scenario, Signal, SignalState,
-};
+use crate::scenario::{LeadSample, Metadata, RouteProfile, Scenario, Signal, SignalState};
 use crate::sim::safety_triggered;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -466,7 +464,12 @@ fn state_during_next_step(tn: &TlsNow, link: usize, t_s: f64) -> Option<char> {
     if tn.next_switch_s <= t_s + 1e-6 {
         let n = tn.logic.phases.len();
         let cur = tn.logic.phases.get(tn.phase)?;
-        let next = cur.next.first().copied().filter(|&q| q < n).unwrap_or((tn.phase + 1) % n);
+        let next = cur
+            .next
+            .first()
+            .copied()
+            .filter(|&q| q < n)
+            .unwrap_or((tn.phase + 1) % n);
         tn.logic.phases.get(next)?.state.chars().nth(link)
     } else {
         tn.state.chars().nth(link)
@@ -485,10 +488,17 @@ fn signals_of(
 ) -> Vec<Signal> {
     let mut out = Vec::new();
     for n in tls.iter().filter(|n| n.distance_m <= max_dist_m) {
-        let Some(s) = now.get(&n.tls_id) else { continue };
-        let Some(intervals) =
-            link_timeline(&s.logic, s.phase, s.next_switch_s, n.link_index, t_s, until_s)
-        else {
+        let Some(s) = now.get(&n.tls_id) else {
+            continue;
+        };
+        let Some(intervals) = link_timeline(
+            &s.logic,
+            s.phase,
+            s.next_switch_s,
+            n.link_index,
+            t_s,
+            until_s,
+        ) else {
             continue;
         };
         out.push(Signal {
@@ -516,7 +526,14 @@ fn leader_param(look: f64) -> Writer {
 
 /// The speed of a plan's trajectory from `x` (the plant stepped with its
 /// inputs; past the plan's end, or without one, the speed is held).
-fn plan_speeds(plant: &Plant, x: &PlantState, plan: Option<&Plan>, grade: f64, n: usize, dt: f64) -> Vec<f64> {
+fn plan_speeds(
+    plant: &Plant,
+    x: &PlantState,
+    plan: Option<&Plan>,
+    grade: f64,
+    n: usize,
+    dt: f64,
+) -> Vec<f64> {
     let mut s = *x;
     let mut out = Vec::with_capacity(n);
     for k in 0..n {
@@ -568,7 +585,11 @@ pub fn run(
         seed: opts.seed,
         step_s: dt,
         save_rng: oracle,
-        log_file: opts.work_dir.join(if opts.control { "sumo.log" } else { "sumo-baseline.log" }),
+        log_file: opts.work_dir.join(if opts.control {
+            "sumo.log"
+        } else {
+            "sumo-baseline.log"
+        }),
     };
     let sumo = Sumo::start(&launch)?;
     let mut ctx = Ctx {
@@ -660,8 +681,18 @@ fn run_loop(
         b.get(id::GET_SIM, id::VAR_DEPARTED_VEHICLES_IDS, "", None);
         b.get(id::GET_SIM, id::VAR_ARRIVED_VEHICLES_IDS, "", None);
         b.get(id::GET_SIM, id::VAR_COLLIDING_VEHICLES_IDS, "", None);
-        b.get(id::GET_SIM, id::VAR_TELEPORT_STARTING_VEHICLES_IDS, "", None);
-        b.get(id::GET_SIM, id::VAR_EMERGENCYSTOPPING_VEHICLES_IDS, "", None);
+        b.get(
+            id::GET_SIM,
+            id::VAR_TELEPORT_STARTING_VEHICLES_IDS,
+            "",
+            None,
+        );
+        b.get(
+            id::GET_SIM,
+            id::VAR_EMERGENCYSTOPPING_VEHICLES_IDS,
+            "",
+            None,
+        );
         b.get(id::GET_SIM, id::VAR_MIN_EXPECTED_VEHICLES, "", None);
         b.get(id::GET_VEHICLE, id::ID_LIST, "", None);
         let a = ctx.run(&b)?;
@@ -736,7 +767,9 @@ fn run_loop(
                     None => vclass == "passenger",
                 };
                 let selected = ego_set.contains(v.as_str())
-                    || (matches && opts.penetration > 0.0 && selection_draw(opts.seed, v) < opts.penetration);
+                    || (matches
+                        && opts.penetration > 0.0
+                        && selection_draw(opts.seed, v) < opts.penetration);
                 if ego_set.contains(v.as_str()) {
                     egos_seen.insert(v.clone());
                 }
@@ -894,7 +927,8 @@ fn run_loop(
                     soc: cfg.simulation.soc0,
                 };
             }
-            car.trace.max_sync_error_m = car.trace.max_sync_error_m.max((s.odo_m - car.x.d_m).abs());
+            car.trace.max_sync_error_m =
+                car.trace.max_sync_error_m.max((s.odo_m - car.x.d_m).abs());
             car.obs = Some(CarObs {
                 slope_rad: s.slope_rad as f64,
                 allowed_mps: a.f64(j + 2).map_err(e)?,
@@ -1032,9 +1066,14 @@ fn run_loop(
                     let rear = d + dist + car.min_gap_m;
                     let own = lo.own_leader.as_ref().map(|(_, g)| (g + lo.min_gap_m, 0.0));
                     let own = match (&lo.own_leader, own) {
-                        (Some((ol, _)), Some((g, _))) => {
-                            Some((g, leads.get(ol).map_or(obs_speed.get(ol.as_str()).copied().unwrap_or(0.0), |x| x.v_mps)))
-                        }
+                        (Some((ol, _)), Some((g, _))) => Some((
+                            g,
+                            leads
+                                .get(ol)
+                                .map_or(obs_speed.get(ol.as_str()).copied().unwrap_or(0.0), |x| {
+                                    x.v_mps
+                                }),
+                        )),
                         _ => None,
                     };
                     let lead_front = rear + lo.length_m;
@@ -1054,7 +1093,9 @@ fn run_loop(
                     match kind {
                         PredictorKind::ConstantSpeed => predict::constant_speed(&ln, n, dt),
                         PredictorKind::ConstantAccel => predict::constant_accel(&ln, n, dt),
-                        PredictorKind::Model | PredictorKind::Oracle => predict::model(&ln, t, n, dt),
+                        PredictorKind::Model | PredictorKind::Oracle => {
+                            predict::model(&ln, t, n, dt)
+                        }
                     }
                 }
                 (None, _) => free_road_prediction(cfg, car, t, n),
@@ -1127,7 +1168,14 @@ fn run_loop(
             };
             let triggered = opts.safety
                 && gap.is_finite()
-                && safety_triggered(gap, car.x.v_mps, lead_v, lead_a, -c.a_min_mps2, c.gap_hard_min_m);
+                && safety_triggered(
+                    gap,
+                    car.x.v_mps,
+                    lead_v,
+                    lead_a,
+                    -c.a_min_mps2,
+                    c.gap_hard_min_m,
+                );
             let hold = opts.safety && car.in_safety && gap.is_finite() && gap < c.gap_hard_min_m;
             let safety = triggered || hold;
             let planned = car.plan.as_ref().and_then(|p| {
@@ -1145,7 +1193,16 @@ fn run_loop(
                     };
                     (
                         PlanSource::CarFollowing,
-                        car_following_input(cfg, plant, &car.sc, t, car.x.d_m, car.x.v_mps, rear, vl),
+                        car_following_input(
+                            cfg,
+                            plant,
+                            &car.sc,
+                            t,
+                            car.x.d_m,
+                            car.x.v_mps,
+                            rear,
+                            vl,
+                        ),
                     )
                 }
             };
@@ -1161,7 +1218,10 @@ fn run_loop(
                     }
                 };
                 if let Some((tf, tr, p)) = plant.drivetrain.best_split_for_total(w, total, &maps) {
-                    if p <= plant.drivetrain.traction_power_w(w, u.t_front_nm, u.t_rear_nm) {
+                    if p <= plant
+                        .drivetrain
+                        .traction_power_w(w, u.t_front_nm, u.t_rear_nm)
+                    {
                         u.t_front_nm = tf;
                         u.t_rear_nm = tr;
                     }
@@ -1241,7 +1301,10 @@ fn run_loop(
                 message: format!(
                     "vehicle `{ego}` did not depart before t = {} s (vehicles that did: {})",
                     res.end_s,
-                    some.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+                    some.iter()
+                        .map(|s| s.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ),
             });
         }
@@ -1249,7 +1312,9 @@ fn run_loop(
     // actual times of the predicted signal changes
     for tr in res.controlled.values_mut() {
         for sp in tr.signal_predictions.iter_mut() {
-            let Some(log) = tls_log.get(&sp.tls) else { continue };
+            let Some(log) = tls_log.get(&sp.tls) else {
+                continue;
+            };
             let state_at = |tq: f64| -> Option<SignalState> {
                 let i = log.partition_point(|(ts, _)| *ts <= tq + 1e-9);
                 (i > 0)
@@ -1258,7 +1323,9 @@ fn run_loop(
             };
             // compared with what the prediction describes: the state from
             // the coming step on (read one step later)
-            let Some(now) = state_at(sp.t_s + dt) else { continue };
+            let Some(now) = state_at(sp.t_s + dt) else {
+                continue;
+            };
             sp.actual_s = log
                 .iter()
                 .filter(|(ts, _)| *ts > sp.t_s + dt + 1e-9)
@@ -1275,7 +1342,12 @@ fn run_loop(
 /// `d_m`: the allowed speed on its lane to the lane's end, then lane 0 of
 /// each next edge of its route (internal junction lanes are not counted,
 /// so later pieces start a junction's length early).
-fn speed_profile(ctx: &mut Ctx<'_>, veh: &str, d_m: f64, allowed: f64) -> Result<RouteProfile, CosimError> {
+fn speed_profile(
+    ctx: &mut Ctx<'_>,
+    veh: &str,
+    d_m: f64,
+    allowed: f64,
+) -> Result<RouteProfile, CosimError> {
     let mut b = Batch::new();
     b.get(id::GET_VEHICLE, id::VAR_EDGES, veh, None);
     b.get(id::GET_VEHICLE, id::VAR_ROUTE_INDEX, veh, None);
@@ -1352,7 +1424,12 @@ fn oracle_lookahead(
     // leader ids to track and their odometers now
     let tracked: BTreeSet<String> = due
         .iter()
-        .filter_map(|&i| cars[i].obs.as_ref().and_then(|o| o.leader.as_ref().map(|l| l.0.clone())))
+        .filter_map(|&i| {
+            cars[i]
+                .obs
+                .as_ref()
+                .and_then(|o| o.leader.as_ref().map(|l| l.0.clone()))
+        })
         .collect();
     let tracked: Vec<String> = tracked.into_iter().collect();
     let mut odo: HashMap<String, Vec<(f64, f64)>> = HashMap::new();
@@ -1365,11 +1442,15 @@ fn oracle_lookahead(
         if !b.is_empty() {
             let a = ctx.sumo.conn.run(&b).map_err(e)?;
             for (i, l) in tracked.iter().enumerate() {
-                odo.insert(l.clone(), vec![(a.f64(2 * i).map_err(e)?, a.f64(2 * i + 1).map_err(e)?)]);
+                odo.insert(
+                    l.clone(),
+                    vec![(a.f64(2 * i).map_err(e)?, a.f64(2 * i + 1).map_err(e)?)],
+                );
             }
         }
     }
     let mut gone: HashSet<String> = HashSet::new();
+    #[allow(clippy::needless_range_loop)] // k indexes each car's speed series
     for k in 0..n {
         let mut b = Batch::new();
         for (q, &i) in active.iter().enumerate() {
@@ -1441,7 +1522,11 @@ fn oracle_lookahead(
                     p.v_mps.push(vk);
                 }
                 for k in 0..=n {
-                    let a = if k < n { (p.v_mps[k + 1] - p.v_mps[k]) / dt } else { 0.0 };
+                    let a = if k < n {
+                        (p.v_mps[k + 1] - p.v_mps[k]) / dt
+                    } else {
+                        0.0
+                    };
                     p.a_mps2.push(a);
                 }
                 let _ = leads;

@@ -92,7 +92,11 @@ pub fn link_timeline(
             ph.duration_s
         } else {
             let lo = ph.min_dur_s.max(0.0);
-            let hi = if ph.max_dur_s >= lo { ph.max_dur_s } else { f64::INFINITY };
+            let hi = if ph.max_dur_s >= lo {
+                ph.max_dur_s
+            } else {
+                f64::INFINITY
+            };
             ph.duration_s.clamp(lo, hi)
         };
         end = t + d.max(0.0);

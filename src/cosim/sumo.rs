@@ -43,7 +43,10 @@ pub fn find_sumo(explicit: Option<&Path>) -> Result<PathBuf, CosimError> {
         if p.is_file() {
             return Ok(p);
         }
-        tried.push(format!("SUMO_HOME/bin/sumo = {} (no such file)", p.display()));
+        tried.push(format!(
+            "SUMO_HOME/bin/sumo = {} (no such file)",
+            p.display()
+        ));
     } else {
         tried.push("SUMO_HOME (not set)".into());
     }

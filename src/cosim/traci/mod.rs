@@ -370,7 +370,13 @@ impl Connection {
         Ok(Answers { buf, spans })
     }
 
-    fn one(&mut self, cmd: u8, var: u8, object: &str, params: Option<&Writer>) -> Result<Answers, TraciError> {
+    fn one(
+        &mut self,
+        cmd: u8,
+        var: u8,
+        object: &str,
+        params: Option<&Writer>,
+    ) -> Result<Answers, TraciError> {
         let mut b = Batch::new();
         b.get(cmd, var, object, params);
         self.run(&b)
@@ -450,7 +456,12 @@ impl Connection {
         self.one(cmd, var, object, None)?.string(0)
     }
     /// A string-list-valued get.
-    pub fn get_string_list(&mut self, cmd: u8, var: u8, object: &str) -> Result<Vec<String>, TraciError> {
+    pub fn get_string_list(
+        &mut self,
+        cmd: u8,
+        var: u8,
+        object: &str,
+    ) -> Result<Vec<String>, TraciError> {
         self.one(cmd, var, object, None)?.string_list(0)
     }
 
@@ -462,7 +473,11 @@ impl Connection {
     /// The leader of `vehicle` within `look_ahead_m`: (id, distance from
     /// the vehicle's front bumper plus its minGap to the leader's rear
     /// bumper, m), or `None` when there is none.
-    pub fn leader(&mut self, vehicle: &str, look_ahead_m: f64) -> Result<Option<(String, f64)>, TraciError> {
+    pub fn leader(
+        &mut self,
+        vehicle: &str,
+        look_ahead_m: f64,
+    ) -> Result<Option<(String, f64)>, TraciError> {
         let mut p = Writer::default();
         p.typed_f64(look_ahead_m);
         let a = self.one(id::GET_VEHICLE, id::VAR_LEADER, vehicle, Some(&p))?;
@@ -533,7 +548,9 @@ impl Connection {
 pub fn decode_leader(r: &mut Reader<'_>) -> Result<Option<(String, f64)>, TraciError> {
     let n = r.compound()?;
     if n != 2 {
-        return Err(TraciError::Protocol(format!("leader compound of {n} items")));
+        return Err(TraciError::Protocol(format!(
+            "leader compound of {n} items"
+        )));
     }
     let id = r.typed_string()?;
     let d = r.typed_f64()?;
@@ -552,7 +569,9 @@ pub fn decode_next_tls(r: &mut Reader<'_>) -> Result<Vec<NextTls>, TraciError> {
         // the state character is a typed (signed or unsigned) byte
         let t = r.u8()?;
         if t != tag::BYTE && t != tag::UBYTE {
-            return Err(TraciError::Protocol(format!("next TLS state tag 0x{t:02x}")));
+            return Err(TraciError::Protocol(format!(
+                "next TLS state tag 0x{t:02x}"
+            )));
         }
         let state = r.u8()? as char;
         out.push(NextTls {
