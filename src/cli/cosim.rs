@@ -143,7 +143,7 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
     let _ = writeln!(r, "# ecodrive co-simulation in SUMO\n");
     let _ = writeln!(
         r,
-        "SUMO {} · seed {} · predictor `{}` · {:.0} s simulated · {} vehicles, {} controlled\n",
+        "{} · seed {} · predictor `{}` · {:.0} s simulated · {} vehicles, {} controlled\n",
         s.sumo_version, s.seed, s.predictor, s.simulated_s, s.fleet.vehicles, s.fleet.controlled
     );
     let _ = writeln!(

@@ -18,7 +18,7 @@ pub fn route_axis(res: &CosimResult, reference: &str) -> HashMap<u32, f64> {
         .samples
         .first()
         .map_or(0.0, |s| s.odo_m - s.lane_pos_m as f64);
-    for s in &tr.samples {
+    for s in tr.samples.iter().filter(|s| s.edge != super::run::NO_EDGE) {
         axis.entry(s.edge)
             .or_insert(s.odo_m - s.lane_pos_m as f64 - odo0);
     }
@@ -44,6 +44,9 @@ pub fn time_space(
         let ctl = res.controlled.contains_key(&tr.id);
         let mut cur: Vec<(f64, f64)> = Vec::new();
         for (k, s) in tr.samples.iter().enumerate() {
+            if s.edge == super::run::NO_EDGE {
+                continue;
+            }
             let t = tr.depart_s + k as f64 * dt;
             match axis.get(&s.edge) {
                 Some(off) => {

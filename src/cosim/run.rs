@@ -118,18 +118,23 @@ impl CosimOptions {
     }
 }
 
+/// [`Sample::edge`] of a step whose edge and lane position were not read
+/// (they are read once per second).
+pub const NO_EDGE: u32 = u32::MAX;
+
 /// One SUMO step of a vehicle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
     /// Speed, m/s.
     pub v_mps: f64,
-    /// Odometer, m.
+    /// Odometer, m (SUMO's, read once per second; in between advanced by
+    /// the speed as SUMO's Euler update does).
     pub odo_m: f64,
     /// Slope at the vehicle, rad.
     pub slope_rad: f32,
-    /// Position on the lane, m.
+    /// Position on the lane, m (NaN when not read).
     pub lane_pos_m: f32,
-    /// Index of the edge in [`CosimResult::edges`].
+    /// Index of the edge in [`CosimResult::edges`] ([`NO_EDGE`] when not read).
     pub edge: u32,
 }
 
@@ -858,14 +863,18 @@ fn run_loop(
         let mut b = Batch::new();
         let lp = leader_param(opts.leader_look_ahead_m);
         let lp100 = leader_param(100.0);
-        let per = 5 + usize::from(sample_leaders);
+        // every step: speed and slope (the energy); every second, and at a
+        // vehicle's first step: odometer, edge, lane position, leader
+        let mut offs: Vec<(usize, bool)> = Vec::with_capacity(live.len());
         for v in &live {
+            let full = sample_leaders || res.vehicles.get(v).is_none_or(|tr| tr.samples.is_empty());
+            offs.push((b.len(), full));
             b.get(id::GET_VEHICLE, id::VAR_SPEED, v, None);
-            b.get(id::GET_VEHICLE, id::VAR_DISTANCE, v, None);
             b.get(id::GET_VEHICLE, id::VAR_SLOPE, v, None);
-            b.get(id::GET_VEHICLE, id::VAR_ROAD_ID, v, None);
-            b.get(id::GET_VEHICLE, id::VAR_LANEPOSITION, v, None);
-            if sample_leaders {
+            if full {
+                b.get(id::GET_VEHICLE, id::VAR_DISTANCE, v, None);
+                b.get(id::GET_VEHICLE, id::VAR_ROAD_ID, v, None);
+                b.get(id::GET_VEHICLE, id::VAR_LANEPOSITION, v, None);
                 b.get(id::GET_VEHICLE, id::VAR_LEADER, v, Some(&lp100));
             }
         }
@@ -880,40 +889,51 @@ fn run_loop(
             b.get(id::GET_VEHICLE, id::VAR_LEADER, v, Some(&lp));
             b.get(id::GET_VEHICLE, id::VAR_NEXT_TLS, v, None);
             b.get(id::GET_VEHICLE, id::VAR_ALLOWED_SPEED, v, None);
+            b.get(id::GET_VEHICLE, id::VAR_DISTANCE, v, None);
         }
         let a = ctx.run(&b)?;
         let e = |x| traci_err(t, x);
         let mut obs_speed: HashMap<&str, f64> = HashMap::new();
         for (i, v) in live.iter().enumerate() {
-            let j = per * i;
+            let (j, full) = offs[i];
             let speed = a.f64(j).map_err(e)?;
-            let odo = a.f64(j + 1).map_err(e)?;
-            let slope_deg = a.f64(j + 2).map_err(e)?;
-            let road = a.string(j + 3).map_err(e)?;
-            let lane_pos = a.f64(j + 4).map_err(e)?;
-            let nxt = edge_ix.len() as u32;
-            let ei = *edge_ix.entry(road.clone()).or_insert_with(|| {
-                res.edges.push(road.clone());
-                nxt
-            });
+            let slope_deg = a.f64(j + 1).map_err(e)?;
             obs_speed.insert(v.as_str(), speed);
-            if let Some(tr) = res.vehicles.get_mut(v) {
-                tr.samples.push(Sample {
+            let Some(tr) = res.vehicles.get_mut(v) else {
+                continue;
+            };
+            let sample = if full {
+                let road = a.string(j + 3).map_err(e)?;
+                let nxt = edge_ix.len() as u32;
+                let ei = *edge_ix.entry(road.clone()).or_insert_with(|| {
+                    res.edges.push(road.clone());
+                    nxt
+                });
+                if let Some((l, _)) = decode_leader(&a, j + 5).map_err(e)? {
+                    tr.leaders.insert(l);
+                }
+                Sample {
+                    v_mps: speed,
+                    odo_m: a.f64(j + 2).map_err(e)?,
+                    slope_rad: slope_deg.to_radians() as f32,
+                    lane_pos_m: a.f64(j + 4).map_err(e)? as f32,
+                    edge: ei,
+                }
+            } else {
+                // SUMO's Euler update: the odometer grows by the new speed
+                let odo = tr.samples.last().map_or(0.0, |p| p.odo_m) + speed * dt;
+                Sample {
                     v_mps: speed,
                     odo_m: odo,
                     slope_rad: slope_deg.to_radians() as f32,
-                    lane_pos_m: lane_pos as f32,
-                    edge: ei,
-                });
-                if sample_leaders {
-                    if let Some((l, _)) = decode_leader(&a, j + 5).map_err(e)? {
-                        tr.leaders.insert(l);
-                    }
+                    lane_pos_m: f32::NAN,
+                    edge: NO_EDGE,
                 }
-            }
+            };
+            tr.samples.push(sample);
         }
         for (q, &ci) in ctl_live.iter().enumerate() {
-            let j = base + 3 * q;
+            let j = base + 4 * q;
             let car = &mut cars[ci];
             let tr = &res.vehicles[&car.id];
             let s = tr.samples.last().copied();
@@ -927,8 +947,8 @@ fn run_loop(
                     soc: cfg.simulation.soc0,
                 };
             }
-            car.trace.max_sync_error_m =
-                car.trace.max_sync_error_m.max((s.odo_m - car.x.d_m).abs());
+            let odo = a.f64(j + 3).map_err(e)?;
+            car.trace.max_sync_error_m = car.trace.max_sync_error_m.max((odo - car.x.d_m).abs());
             car.obs = Some(CarObs {
                 slope_rad: s.slope_rad as f64,
                 allowed_mps: a.f64(j + 2).map_err(e)?,
