@@ -43,6 +43,14 @@ pub enum CosimError {
         /// What happened (SUMO's own messages included).
         message: String,
     },
+    /// SUMO failed or stopped answering during the run.
+    #[error("SUMO failed during the run at simulation time {t_s} s: {message}")]
+    SumoRun {
+        /// Simulation time, s.
+        t_s: f64,
+        /// The TraCI error and SUMO's last log lines.
+        message: String,
+    },
     /// A TraCI command failed.
     #[error("TraCI at simulation time {t_s} s: {source}")]
     Traci {

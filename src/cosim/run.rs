@@ -612,9 +612,12 @@ pub fn run(
         Err(e) => {
             let tail = ctx.sumo.log_tail();
             return Err(match e {
-                CosimError::Traci { t_s, source } => CosimError::SumoStart {
-                    binary: opts.sumo_binary.display().to_string(),
-                    message: format!("TraCI failed at t = {t_s} s: {source}\nSUMO's log:\n{tail}"),
+                CosimError::Traci { t_s, source } => CosimError::SumoRun {
+                    t_s,
+                    message: format!(
+                        "{source}\nSUMO's log ({}):\n{tail}",
+                        launch.log_file.display()
+                    ),
                 },
                 other => other,
             });

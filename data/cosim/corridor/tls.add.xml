@@ -103,12 +103,4 @@
     <phase duration="4" state="yyyrrrryyyrrrr" />
     <phase duration="2" state="rrrrrrrrrrrrrr" />
   </tlLogic>
-  <timedEvent type="SaveTLSSwitchStates" source="J1" dest="tls.xml" />
-  <timedEvent type="SaveTLSSwitchStates" source="J2" dest="tls.xml" />
-  <timedEvent type="SaveTLSSwitchStates" source="J3" dest="tls.xml" />
-  <timedEvent type="SaveTLSSwitchStates" source="J4" dest="tls.xml" />
-  <timedEvent type="SaveTLSSwitchStates" source="J5" dest="tls.xml" />
-  <timedEvent type="SaveTLSSwitchStates" source="J6" dest="tls.xml" />
-  <timedEvent type="SaveTLSSwitchStates" source="J7" dest="tls.xml" />
-  <timedEvent type="SaveTLSSwitchStates" source="J8" dest="tls.xml" />
 </additional>
