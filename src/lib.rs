@@ -34,6 +34,7 @@
 //!   metrics.
 //! - [`study`] — batches of runs (reproduction of the reference, sweeps).
 //! - [`report`] — figures.
+//! - [`cosim`] — live co-simulation in SUMO over TraCI.
 //!
 //! The embedding API: [`Car`] (a preset with its plant and surrogates,
 //! built once), the [`Controller`] trait (implemented by [`mpc::Mpc`] and
@@ -75,6 +76,7 @@ pub mod baseline;
 pub mod car;
 pub mod config;
 pub mod controller;
+pub mod cosim;
 pub mod cycles;
 pub mod error;
 pub mod maps;

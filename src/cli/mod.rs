@@ -2,6 +2,7 @@
 
 mod baseline;
 mod config;
+mod cosim;
 mod motors;
 pub mod ocp;
 mod reproduce;
@@ -48,6 +49,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Battery temperature study: the reference analogs and the EPA cycles at −10, 0, 25, 40 °C ambient.
     Thermal(thermal::ThermalArgs),
+    /// Live co-simulation in SUMO: the MPC drives vehicles of a running SUMO simulation over TraCI.
+    Cosim(cosim::CosimArgs),
 }
 
 /// Run a parsed command line.
@@ -64,6 +67,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Reproduce(a) => reproduce::run(&cfg(&a.preset)?, a),
         Command::Sweep(a) => sweep::run(&cfg(&a.preset)?, a),
         Command::Thermal(a) => thermal::run(&cfg(&a.preset)?, a),
+        Command::Cosim(a) => cosim::run_cmd(&cfg(&a.preset)?, a),
     }
 }
 
