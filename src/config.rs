@@ -13,6 +13,10 @@ use std::path::{Path, PathBuf};
 /// The default preset, as shipped (`data/vehicles/default.toml`).
 pub const DEFAULT_PRESET_TOML: &str = include_str!("../data/vehicles/default.toml");
 
+/// Most fit samples of the surrogate along one axis (the fit's matrix has
+/// `samples_speed · samples_torque` rows).
+pub const MAX_SURROGATE_SAMPLES: usize = 1000;
+
 /// Current preset schema version.
 pub const SCHEMA_VERSION: u32 = 1;
 
@@ -540,6 +544,16 @@ impl VehicleConfig {
                 "a whole multiple of controller.dt_s",
             ));
         }
+        if steps.round() > crate::limits::MAX_HORIZON_STEPS as f64 {
+            return Err(bad(
+                "controller.horizon_s",
+                c.horizon_s,
+                &format!(
+                    "at most {} steps of controller.dt_s (MAX_HORIZON_STEPS in ecodrive::limits)",
+                    crate::limits::MAX_HORIZON_STEPS
+                ),
+            ));
+        }
         let s = &self.surrogate;
         if !(1..=12).contains(&s.degree) {
             return Err(bad(
@@ -548,12 +562,17 @@ impl VehicleConfig {
                 "an integer in 1..=12",
             ));
         }
-        if s.samples_speed < 4 || s.samples_torque < 4 {
-            return Err(bad(
-                "surrogate.samples_speed",
-                s.samples_speed.min(s.samples_torque) as f64,
-                "at least 4 samples along each axis",
-            ));
+        for (field, n) in [
+            ("surrogate.samples_speed", s.samples_speed),
+            ("surrogate.samples_torque", s.samples_torque),
+        ] {
+            if !(4..=MAX_SURROGATE_SAMPLES).contains(&n) {
+                return Err(bad(
+                    field,
+                    n as f64,
+                    &format!("an integer in 4..={MAX_SURROGATE_SAMPLES} (samples of the fit along one axis)"),
+                ));
+            }
         }
         let b = &self.battery;
         if b.ocv_soc.len() != b.ocv_v.len() || b.ocv_soc.len() < 2 {

@@ -25,7 +25,7 @@ pub enum CycleError {
         source: std::io::Error,
     },
     /// A row or field is invalid.
-    #[error("invalid drive cycle {path}: line {line}, field `{field}`: {message}")]
+    #[error("invalid drive cycle {path}: {}field `{field}`: {message}", line_text(*.line))]
     Invalid {
         /// File path or built-in name.
         path: PathBuf,
@@ -39,6 +39,14 @@ pub enum CycleError {
     /// Neither a built-in name nor an existing file.
     #[error("unknown drive cycle `{0}`: expected udds, hwfet, us06 or a CSV file path")]
     Unknown(String),
+}
+
+fn line_text(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!("line {line}, ")
+    }
 }
 
 /// A speed trace sampled at a constant step.
@@ -168,19 +176,47 @@ impl SpeedTrace {
         self.time_s[self.time_s.len() - 1]
     }
 
-    /// Linear resampling to step `dt_s` (s) over the same duration.
-    pub fn resample(&self, dt_s: f64) -> Self {
+    /// Linear resampling to step `dt_s` (s) over the same duration. Fails
+    /// when the result would have more than
+    /// [`MAX_TRACE_SAMPLES`](crate::limits::MAX_TRACE_SAMPLES) samples or
+    /// `dt_s` is not a finite step > 0.
+    pub fn resample(&self, dt_s: f64) -> Result<Self, CycleError> {
+        use crate::limits::{exceeded, MAX_TRACE_SAMPLES};
+        let bad = |message: String| CycleError::Invalid {
+            path: PathBuf::from(&self.name),
+            line: 0,
+            field: "time_s".into(),
+            message,
+        };
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            return Err(bad(format!(
+                "resampling step {dt_s} s, expected a finite step > 0"
+            )));
+        }
+        let samples = self.duration_s() / dt_s + 1.0;
+        if !(samples <= MAX_TRACE_SAMPLES as f64) {
+            return Err(bad(format!(
+                "a duration of {} s at a step of {dt_s} s: {}",
+                self.duration_s(),
+                exceeded(
+                    "samples",
+                    format!("{samples:.0}"),
+                    MAX_TRACE_SAMPLES,
+                    "MAX_TRACE_SAMPLES"
+                )
+            )));
+        }
         let n = (self.duration_s() / dt_s + 1e-9).floor() as usize + 1;
         let time_s: Vec<f64> = (0..n).map(|k| k as f64 * dt_s).collect();
         let speed_mps = time_s
             .iter()
             .map(|&t| crate::maps::motor_map_interp1(&self.time_s, &self.speed_mps, t))
             .collect();
-        Self {
+        Ok(Self {
             name: self.name.clone(),
             time_s,
             speed_mps,
-        }
+        })
     }
 
     /// Distance of the trace with the plant's explicit Euler rule
@@ -248,7 +284,7 @@ mod tests {
     #[test]
     fn resampling_keeps_samples_at_common_times() {
         let c = SpeedTrace::load("us06").unwrap();
-        let r = c.resample(0.1);
+        let r = c.resample(0.1).unwrap();
         assert_eq!(r.speed_mps[10 * 37], c.speed_mps[37]);
         assert!((r.duration_s() - c.duration_s()).abs() < 1e-9);
     }

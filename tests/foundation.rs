@@ -43,7 +43,7 @@ fn surrogate_rms_within_one_percent_of_rated_power() {
 fn optimal_split_never_uses_more_energy_than_rule_on_cycles() {
     let (cfg, p) = plant();
     for name in ["udds", "hwfet", "us06"] {
-        let t = SpeedTrace::load(name).unwrap().resample(0.1);
+        let t = SpeedTrace::load(name).unwrap().resample(0.1).unwrap();
         let (rule, rs) = evaluate_trace(
             &p,
             &t.speed_mps,
@@ -71,7 +71,7 @@ fn optimal_split_never_uses_more_energy_than_rule_on_cycles() {
 #[test]
 fn udds_energy_is_plausible_and_consistent() {
     let (_, p) = plant();
-    let t = SpeedTrace::load("udds").unwrap().resample(0.1);
+    let t = SpeedTrace::load("udds").unwrap().resample(0.1).unwrap();
     let r = baseline_report(&p, "udds", &t.speed_mps, 0.1, 0.8);
     // A 1.78 t BEV on UDDS draws 100-160 Wh/km at the battery terminals.
     assert!(

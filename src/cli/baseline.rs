@@ -24,7 +24,7 @@ pub struct BaselineArgs {
 /// Run `ecodrive baseline`.
 pub fn run(cfg: &VehicleConfig, args: BaselineArgs) -> anyhow::Result<ExitCode> {
     let plant = Plant::from_config(cfg)?;
-    let trace = SpeedTrace::load(&args.cycle)?.resample(cfg.simulation.plant_dt_s);
+    let trace = SpeedTrace::load(&args.cycle)?.resample(cfg.simulation.plant_dt_s)?;
     let r = baseline_report(
         &plant,
         &trace.name,

@@ -8,6 +8,7 @@ mod reproduce;
 mod run;
 pub mod scenario;
 mod sweep;
+mod values;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;

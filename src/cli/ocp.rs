@@ -26,7 +26,7 @@ pub enum OcpCommand {
         #[arg(long)]
         out: Option<PathBuf>,
         /// Wall-time budget, s.
-        #[arg(long, default_value_t = 10.0)]
+        #[arg(long, default_value_t = 10.0, value_parser = super::values::positive)]
         max_time: f64,
         /// Solve without `T_f·T_r ≥ 0` (relaxed) and report how much the
         /// relaxed plan violates it.
@@ -132,7 +132,8 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
             };
             let modes: &[bool] = if cold { &[true, false] } else { &[true] };
             for &warm in modes {
-                let st = run_sequence(&inst, n, updates, shift, warm, &opts);
+                let st = run_sequence(&inst, n, updates, shift, warm, &opts)
+                    .with_context(|| format!("ocp bench {}", template.display()))?;
                 let (med, p95, max) = summary(&st.times);
                 let its: Vec<f64> = st.iterations.iter().map(|&i| i as f64).collect();
                 let (imed, _, imax) = summary(&its);

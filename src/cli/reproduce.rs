@@ -151,7 +151,7 @@ fn noise_study(
         master_seed: args.noise_master_seed,
     };
     grid.validate()?;
-    let specs = grid.runs();
+    let specs = grid.shard_checked(ecodrive::study::sweep::Shard::ALL)?;
     let bar = ProgressBar::new(specs.len() as u64);
     bar.set_style(
         ProgressStyle::with_template(

@@ -40,7 +40,8 @@ pub struct SweepArgs {
         long,
         value_delimiter = ',',
         default_value = "0",
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        value_parser = super::values::non_negative
     )]
     pub sigma: Vec<f64>,
     /// Acceleration noise μ values, m/s², comma separated.
@@ -48,11 +49,12 @@ pub struct SweepArgs {
         long,
         value_delimiter = ',',
         default_value = "0",
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        value_parser = super::values::any_finite
     )]
     pub mu: Vec<f64>,
     /// Phase-shift windows P_s, s, comma separated.
-    #[arg(long, value_delimiter = ',', default_value = "0")]
+    #[arg(long, value_delimiter = ',', default_value = "0", allow_hyphen_values = true, value_parser = super::values::non_negative)]
     pub phase: Vec<f64>,
     /// Seeds per (scenario, noise configuration).
     #[arg(long, default_value_t = 4)]
@@ -73,7 +75,7 @@ pub struct SweepArgs {
     #[arg(long)]
     pub planned_split: bool,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::threads)]
     pub threads: Option<usize>,
     /// No progress bar.
     #[arg(long)]
@@ -150,7 +152,7 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
             ecodrive::scenario::load(name).with_context(|| format!("loading scenario `{name}`"))?;
         scenarios.insert(name.clone(), Arc::new(sc));
     }
-    let specs = grid.shard(shard);
+    let specs = grid.shard_checked(shard)?;
     let bar = if args.quiet {
         ProgressBar::hidden()
     } else {

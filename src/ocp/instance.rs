@@ -613,6 +613,16 @@ impl OcpInstance {
         if n == 0 {
             return Err(invalid("horizon.n", None, "expected ≥ 1"));
         }
+        if n > crate::limits::MAX_HORIZON_STEPS {
+            return Err(invalid(
+                "horizon.n",
+                None,
+                format!(
+                    "{n}: expected at most {} steps (MAX_HORIZON_STEPS in ecodrive::limits)",
+                    crate::limits::MAX_HORIZON_STEPS
+                ),
+            ));
+        }
         check_finite("horizon.dt", None, self.horizon.dt)?;
         if self.horizon.dt <= 0.0 {
             return Err(invalid("horizon.dt", None, "expected > 0"));

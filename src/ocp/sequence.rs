@@ -51,11 +51,62 @@ pub struct SequenceStats {
     pub same_sign_violations: usize,
 }
 
+/// Arguments of [`run_sequence`] that cannot describe a sequence.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SequenceError {
+    /// An argument is out of its range; the message names it.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// Check the arguments of [`run_sequence`]: `1 ≤ shift_steps ≤ n ≤`
+/// [`MAX_HORIZON_STEPS`](crate::limits::MAX_HORIZON_STEPS), `updates ≥ 1`
+/// and the synthetic lead profile `updates · shift_steps + n` within
+/// [`MAX_BENCH_STEPS`](crate::limits::MAX_BENCH_STEPS).
+pub fn check_sequence_args(
+    n: usize,
+    updates: usize,
+    shift_steps: usize,
+) -> Result<(), SequenceError> {
+    use crate::limits::{exceeded, MAX_BENCH_STEPS, MAX_HORIZON_STEPS};
+    let bad = |m: String| Err(SequenceError::Invalid(m));
+    if n == 0 {
+        return bad("`n` = 0: expected a horizon of at least 1 step".into());
+    }
+    if n > MAX_HORIZON_STEPS {
+        return bad(exceeded("n", n, MAX_HORIZON_STEPS, "MAX_HORIZON_STEPS"));
+    }
+    if shift_steps == 0 {
+        return bad("`shift` = 0: expected at least 1 step between updates".into());
+    }
+    if shift_steps > n {
+        return bad(format!(
+            "`shift` = {shift_steps} > `n` = {n}: the next update's warm start is taken from step `shift` of the previous plan, so expected shift ≤ n"
+        ));
+    }
+    if updates == 0 {
+        return bad("`updates` = 0: expected at least 1 update".into());
+    }
+    let total = updates
+        .checked_mul(shift_steps)
+        .and_then(|s| s.checked_add(n));
+    match total {
+        Some(t) if t <= MAX_BENCH_STEPS => Ok(()),
+        _ => bad(exceeded(
+            "updates · shift + n",
+            format!("{updates} · {shift_steps} + {n}"),
+            MAX_BENCH_STEPS,
+            "MAX_BENCH_STEPS",
+        )),
+    }
+}
+
 /// Run `updates` MPC updates of horizon `n` on a shifting lead prediction
 /// (update interval `shift_steps` steps), warm-starting each solve from the
 /// previous solution shifted (`warm = true`) or solving cold. `template`
 /// provides vehicle, motors, limits and weights; its lead, grade and
-/// bounds are replaced.
+/// bounds are replaced. Fails when the arguments do not describe a
+/// sequence ([`check_sequence_args`]).
 pub fn run_sequence(
     template: &OcpInstance,
     n: usize,
@@ -63,7 +114,8 @@ pub fn run_sequence(
     shift_steps: usize,
     warm: bool,
     opts: &SolveOptions,
-) -> SequenceStats {
+) -> Result<SequenceStats, SequenceError> {
+    check_sequence_args(n, updates, shift_steps)?;
     let dt = template.horizon.dt;
     let total = updates * shift_steps + n + 2;
     let (ld, lv) = lead_profile(total, dt, 13.0);
@@ -120,7 +172,7 @@ pub fn run_sequence(
         }
         prev = Some(r);
     }
-    stats
+    Ok(stats)
 }
 
 /// Median, 95th percentile and maximum of a sample.

@@ -286,6 +286,11 @@ impl Signal {
             })
             .collect();
         let mut m = 1.0;
+        // A cycle so short that the extension would exceed the interval
+        // limit is not extended (the last state holds, as documented above).
+        if (until_s - end) / period > crate::limits::MAX_SIGNAL_INTERVALS as f64 {
+            return None;
+        }
         while self.intervals.last().map_or(until_s, |iv| iv.end_s) < until_s {
             for iv in &template {
                 let (a, b) = (iv.start_s + m * period, iv.end_s + m * period);
@@ -615,6 +620,19 @@ impl Scenario {
         }
         let dt = 0.1;
         let t0 = time_s[0];
+        let samples = (time_s[time_s.len() - 1] - t0) / dt + 1.0;
+        if !(samples <= crate::limits::MAX_TRACE_SAMPLES as f64) {
+            return Err(ScenarioError::invalid(
+                file,
+                "speed trace",
+                "time_s",
+                format!(
+                    "a trace of at most {} samples of {dt} s (MAX_TRACE_SAMPLES in ecodrive::limits)",
+                    crate::limits::MAX_TRACE_SAMPLES
+                ),
+                format!("{} s ({samples:.0} samples)", time_s[time_s.len() - 1] - t0),
+            ));
+        }
         let n = ((time_s[time_s.len() - 1] - t0) / dt + 1e-9).floor() as usize + 1;
         let mut v = Vec::with_capacity(n);
         let mut j = 0;

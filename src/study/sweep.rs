@@ -163,6 +163,12 @@ impl Grid {
         if self.seeds == 0 {
             return bad("seeds", "must be ≥ 1");
         }
+        if self.checked_len().is_none() {
+            return bad(
+                "seeds",
+                "scenarios × noise configurations × seeds does not fit in a 64-bit run index",
+            );
+        }
         for (index, n) in self.noise.iter().enumerate() {
             n.validate()
                 .map_err(|source| SweepError::Noise { index, source })?;
@@ -181,14 +187,27 @@ impl Grid {
     }
 
     /// Total number of runs (the ideal configuration runs once per
-    /// scenario: it draws nothing, so every seed would repeat it).
+    /// scenario: it draws nothing, so every seed would repeat it), or
+    /// `None` when it does not fit in a `usize`.
+    pub fn checked_len(&self) -> Option<usize> {
+        self.scenarios.len().checked_mul(self.block_len()?)
+    }
+
+    /// Total number of runs ([`Grid::checked_len`], saturating).
     pub fn len(&self) -> usize {
+        self.checked_len().unwrap_or(usize::MAX)
+    }
+
+    /// Runs per scenario.
+    fn block_len(&self) -> Option<usize> {
         let ideal = self
             .noise
             .iter()
             .filter(|n| **n == NoiseConfig::IDEAL)
             .count();
-        self.scenarios.len() * ((self.noise.len() - ideal) * self.seeds + ideal)
+        (self.noise.len() - ideal)
+            .checked_mul(self.seeds)?
+            .checked_add(ideal)
     }
 
     /// Whether the grid has no run.
@@ -196,37 +215,81 @@ impl Grid {
         self.len() == 0
     }
 
-    /// All runs, numbered 0.. in scenario, noise, seed order (the ideal
-    /// configuration with seed index 0 only).
-    pub fn runs(&self) -> Vec<RunSpec> {
-        let mut out = Vec::with_capacity(self.len());
-        for sc in &self.scenarios {
-            for noise in &self.noise {
-                let seeds = if *noise == NoiseConfig::IDEAL {
-                    1
-                } else {
-                    self.seeds
-                };
-                for seed_index in 0..seeds {
-                    out.push(RunSpec {
-                        index: out.len(),
-                        scenario: sc.clone(),
-                        noise: *noise,
-                        seed_index,
-                        seed: run_seed(self.master_seed, sc, noise, seed_index),
-                    });
-                }
-            }
+    /// Run number `index` of the grid (scenario, noise, seed order; the
+    /// ideal configuration with seed index 0 only), computed without
+    /// listing the others; `None` past the end.
+    pub fn spec(&self, index: usize) -> Option<RunSpec> {
+        let block = self.block_len()?;
+        if block == 0 || index >= self.checked_len()? {
+            return None;
         }
-        out
+        let sc = &self.scenarios[index / block];
+        let mut rest = index % block;
+        for noise in &self.noise {
+            let seeds = if *noise == NoiseConfig::IDEAL {
+                1
+            } else {
+                self.seeds
+            };
+            if rest < seeds {
+                return Some(RunSpec {
+                    index,
+                    scenario: sc.clone(),
+                    noise: *noise,
+                    seed_index: rest,
+                    seed: run_seed(self.master_seed, sc, noise, rest),
+                });
+            }
+            rest -= seeds;
+        }
+        None
     }
 
-    /// The runs of shard `shard` (see [`Shard`]).
+    /// Number of runs in shard `shard`.
+    pub fn shard_len(&self, shard: Shard) -> usize {
+        let total = self.len();
+        let first = shard.index - 1;
+        if first >= total {
+            0
+        } else {
+            (total - 1 - first) / shard.count + 1
+        }
+    }
+
+    /// All runs, numbered 0.. in scenario, noise, seed order (the ideal
+    /// configuration with seed index 0 only). Lists the whole grid: use
+    /// [`Grid::shard_checked`] for grids that may be large.
+    pub fn runs(&self) -> Vec<RunSpec> {
+        (0..self.len()).map_while(|i| self.spec(i)).collect()
+    }
+
+    /// The runs of shard `shard` (see [`Shard`]), listed without listing
+    /// the rest of the grid.
     pub fn shard(&self, shard: Shard) -> Vec<RunSpec> {
-        self.runs()
-            .into_iter()
-            .filter(|r| shard.contains(r.index))
+        (shard.index - 1..self.len())
+            .step_by(shard.count)
+            .map_while(|i| self.spec(i))
             .collect()
+    }
+
+    /// [`Grid::shard`], refused when the shard has more than
+    /// [`MAX_SHARD_RUNS`](crate::limits::MAX_SHARD_RUNS) runs.
+    pub fn shard_checked(&self, shard: Shard) -> Result<Vec<RunSpec>, SweepError> {
+        use crate::limits::{exceeded, MAX_SHARD_RUNS};
+        let n = self.shard_len(shard);
+        if n > MAX_SHARD_RUNS {
+            return Err(SweepError::Grid {
+                field: "seeds".into(),
+                message: format!(
+                    "shard {}/{} of a grid of {} runs: {}; split the grid into more shards (--shard I/N) or use fewer seeds",
+                    shard.index,
+                    shard.count,
+                    self.len(),
+                    exceeded("runs in the shard", n, MAX_SHARD_RUNS, "MAX_SHARD_RUNS")
+                ),
+            });
+        }
+        Ok(self.shard(shard))
     }
 }
 
