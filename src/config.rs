@@ -52,6 +52,19 @@ pub enum ConfigError {
         /// What was expected.
         expected: String,
     },
+    /// A motor's map cannot be loaded or does not fit the car.
+    #[error("invalid vehicle preset {path}: field `{field}` = \"{map}\": {source}")]
+    Motor {
+        /// File path (or `<built-in>`).
+        path: PathBuf,
+        /// Dotted field name, `motors.front.map` or `motors.rear.map`.
+        field: String,
+        /// The map reference as written in the preset.
+        map: String,
+        /// Why the map was refused.
+        #[source]
+        source: crate::maps::MapError,
+    },
 }
 
 /// Longitudinal vehicle parameters (SPEC §1).
@@ -127,9 +140,50 @@ fn one() -> f64 {
     1.0
 }
 
-/// Both motors of the dual-motor drivetrain.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// A motor table as written in a preset: every field may be left out and
+/// then takes the default of that motor ([`MotorsConfig::default`]).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PartialMotorSpec {
+    map: Option<String>,
+    torque_scale: Option<f64>,
+    speed_scale: Option<f64>,
+}
+
+impl PartialMotorSpec {
+    fn or_defaults(self, d: MotorSpec) -> MotorSpec {
+        MotorSpec {
+            map: self.map.unwrap_or(d.map),
+            torque_scale: self.torque_scale.unwrap_or(d.torque_scale),
+            speed_scale: self.speed_scale.unwrap_or(d.speed_scale),
+        }
+    }
+}
+
+/// The `[motors]` table as written in a preset.
+#[derive(Debug, Clone, Default, Deserialize)]
 #[serde(default, deny_unknown_fields)]
+struct PartialMotors {
+    front: PartialMotorSpec,
+    rear: PartialMotorSpec,
+}
+
+impl From<PartialMotors> for MotorsConfig {
+    fn from(p: PartialMotors) -> Self {
+        let d = MotorsConfig::default();
+        Self {
+            front: p.front.or_defaults(d.front),
+            rear: p.rear.or_defaults(d.rear),
+        }
+    }
+}
+
+/// Both motors of the dual-motor drivetrain. In a preset, every field of
+/// `[motors.front]` and `[motors.rear]` may be left out and takes that
+/// motor's default (`[motors.rear]` with only `torque_scale = 0.8` keeps
+/// the rear map `MC_PM49`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(from = "PartialMotors")]
 pub struct MotorsConfig {
     /// Front axle motor (the induction motor by default: MC_AC75 × 0.75).
     pub front: MotorSpec,
@@ -366,6 +420,10 @@ pub struct VehicleConfig {
     /// serialized; set by [`VehicleConfig::from_file`]).
     #[serde(skip)]
     pub base_dir: Option<PathBuf>,
+    /// The preset file this configuration was read from (not serialized;
+    /// set by [`VehicleConfig::from_file`]; `None` for the built-in one).
+    #[serde(skip)]
+    pub source_path: Option<PathBuf>,
 }
 
 impl Default for VehicleConfig {
@@ -380,6 +438,7 @@ impl Default for VehicleConfig {
             controller: ControllerSettings::default(),
             simulation: SimulationSettings::default(),
             base_dir: None,
+            source_path: None,
         }
     }
 }
@@ -398,6 +457,7 @@ impl VehicleConfig {
         })?;
         let mut cfg = Self::from_toml_str(&text, path)?;
         cfg.base_dir = path.parent().map(Path::to_path_buf);
+        cfg.source_path = Some(path.to_path_buf());
         Ok(cfg)
     }
 
@@ -422,7 +482,7 @@ impl VehicleConfig {
         let bad = |field: &str, value: f64, expected: &str| ConfigError::Invalid {
             path: path.to_path_buf(),
             field: field.into(),
-            value: format!("{value}"),
+            value: crate::error::show_f64(value),
             expected: expected.into(),
         };
         if self.schema_version != SCHEMA_VERSION {
@@ -433,66 +493,74 @@ impl VehicleConfig {
             ));
         }
         let v = &self.vehicle;
-        let positive = [
-            ("vehicle.mass_kg", v.mass_kg),
-            ("vehicle.gravity_mps2", v.gravity_mps2),
-            ("vehicle.drag_coefficient", v.drag_coefficient),
-            ("vehicle.air_density_kgpm3", v.air_density_kgpm3),
-            ("vehicle.frontal_area_m2", v.frontal_area_m2),
-            ("vehicle.ratio_per_m", v.ratio_per_m),
-            ("vehicle.v_eps_mps", v.v_eps_mps),
-            ("vehicle.omega_max_radps", v.omega_max_radps),
-            ("vehicle.brake_force_max_n", v.brake_force_max_n),
-            ("motors.front.torque_scale", self.motors.front.torque_scale),
-            ("motors.front.speed_scale", self.motors.front.speed_scale),
-            ("motors.rear.torque_scale", self.motors.rear.torque_scale),
-            ("motors.rear.speed_scale", self.motors.rear.speed_scale),
-            ("battery.capacity_ah", self.battery.capacity_ah),
-            ("battery.resistance_ohm", self.battery.resistance_ohm),
-            (
-                "battery.power_discharge_max_w",
-                self.battery.power_discharge_max_w,
-            ),
-            (
-                "battery.power_charge_max_w",
-                self.battery.power_charge_max_w,
-            ),
-            ("battery.power_margin", self.battery.power_margin),
-            ("surrogate.speed_margin", self.surrogate.speed_margin),
-            ("controller.horizon_s", self.controller.horizon_s),
-            ("controller.dt_s", self.controller.dt_s),
-            (
-                "controller.update_interval_s",
-                self.controller.update_interval_s,
-            ),
-            ("controller.a_max_mps2", self.controller.a_max_mps2),
-            ("controller.v_max_mps", self.controller.v_max_mps),
-            (
-                "controller.torque_rate_max_nmps",
-                self.controller.torque_rate_max_nmps,
-            ),
-            ("controller.d_max_m", self.controller.d_max_m),
-            ("simulation.plant_dt_s", self.simulation.plant_dt_s),
+        let (b, c) = (&self.battery, &self.controller);
+        let (mf, mr) = (&self.motors.front, &self.motors.rear);
+        // (field, value, lower, upper, lower bound included): the plausible
+        // range of each physical parameter of a road vehicle; outside it the
+        // models produce numbers that cannot be a car's.
+        #[rustfmt::skip]
+        let ranges: [(&str, f64, f64, f64, bool); 34] = [
+            ("vehicle.mass_kg", v.mass_kg, 100.0, 60_000.0, true),
+            ("vehicle.gravity_mps2", v.gravity_mps2, 1.0, 30.0, true),
+            ("vehicle.drag_coefficient", v.drag_coefficient, 0.0, 2.0, false),
+            ("vehicle.air_density_kgpm3", v.air_density_kgpm3, 0.5, 2.0, true),
+            ("vehicle.frontal_area_m2", v.frontal_area_m2, 0.3, 15.0, true),
+            ("vehicle.rolling_resistance", v.rolling_resistance, 0.0, 0.1, true),
+            ("vehicle.ratio_per_m", v.ratio_per_m, 0.0, 200.0, false),
+            ("vehicle.v_eps_mps", v.v_eps_mps, 0.0, 5.0, false),
+            ("vehicle.omega_max_radps", v.omega_max_radps, 0.0, 20_000.0, false),
+            ("vehicle.brake_force_max_n", v.brake_force_max_n, 0.0, 1e6, false),
+            ("motors.front.torque_scale", mf.torque_scale, 0.05, 20.0, true),
+            ("motors.front.speed_scale", mf.speed_scale, 0.05, 20.0, true),
+            ("motors.rear.torque_scale", mr.torque_scale, 0.05, 20.0, true),
+            ("motors.rear.speed_scale", mr.speed_scale, 0.05, 20.0, true),
+            ("battery.capacity_ah", b.capacity_ah, 0.0, 10_000.0, false),
+            ("battery.resistance_ohm", b.resistance_ohm, 0.0, 10.0, false),
+            ("battery.power_discharge_max_w", b.power_discharge_max_w, 0.0, 5e6, false),
+            ("battery.power_charge_max_w", b.power_charge_max_w, 0.0, 5e6, false),
+            ("battery.power_margin", b.power_margin, 0.0, 1.0, false),
+            ("battery.aux_power_w", b.aux_power_w, 0.0, 1e5, true),
+            ("surrogate.speed_margin", self.surrogate.speed_margin, 1.0, 5.0, true),
+            ("controller.horizon_s", c.horizon_s, 0.0, f64::MAX, false),
+            ("controller.dt_s", c.dt_s, 0.0, 10.0, false),
+            ("controller.update_interval_s", c.update_interval_s, 0.0, c.horizon_s, false),
+            ("controller.a_max_mps2", c.a_max_mps2, 0.0, 20.0, false),
+            ("controller.v_max_mps", c.v_max_mps, 0.0, 100.0, false),
+            ("controller.torque_rate_max_nmps", c.torque_rate_max_nmps, 0.0, 1e6, false),
+            ("controller.jerk_max_mps3", c.jerk_max_mps3, 0.0, 1000.0, true),
+            ("controller.d_max_m", c.d_max_m, 0.0, 10_000.0, false),
+            ("controller.d_min_m", c.d_min_m, 0.0, 10_000.0, true),
+            ("controller.gap_hard_min_m", c.gap_hard_min_m, 0.0, 100.0, true),
+            ("controller.h_head_s", c.h_head_s, 0.0, 60.0, true),
+            ("controller.h_min_s", c.h_min_s, 0.0, 60.0, true),
+            ("simulation.initial_gap_m", self.simulation.initial_gap_m, 0.0, 10_000.0, true),
         ];
-        for (field, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(bad(field, value, "a finite number > 0"));
+        for (field, value, lo, hi, lo_in) in ranges {
+            let above = if lo_in { value >= lo } else { value > lo };
+            if !(value.is_finite() && above && value <= hi) {
+                let open = if lo_in { "[" } else { "(" };
+                let expected = if hi == f64::MAX {
+                    format!("a finite number > {lo}")
+                } else if field == "controller.update_interval_s" {
+                    format!("a finite number in {open}{lo}, controller.horizon_s]")
+                } else {
+                    format!(
+                        "a finite number in {open}{lo}, {}] (the plausible range of this parameter)",
+                        crate::error::show_f64(hi)
+                    )
+                };
+                return Err(bad(field, value, &expected));
             }
         }
-        let non_negative = [
-            ("vehicle.rolling_resistance", v.rolling_resistance),
-            ("battery.aux_power_w", self.battery.aux_power_w),
-            ("controller.d_min_m", self.controller.d_min_m),
-            ("controller.gap_hard_min_m", self.controller.gap_hard_min_m),
-            ("controller.h_head_s", self.controller.h_head_s),
-            ("controller.h_min_s", self.controller.h_min_s),
-            ("controller.jerk_max_mps3", self.controller.jerk_max_mps3),
-            ("simulation.initial_gap_m", self.simulation.initial_gap_m),
-        ];
-        for (field, value) in non_negative {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(bad(field, value, "a finite number ≥ 0"));
-            }
+        if !(self.simulation.plant_dt_s.is_finite()
+            && self.simulation.plant_dt_s > 0.0
+            && self.simulation.plant_dt_s <= 1.0)
+        {
+            return Err(bad(
+                "simulation.plant_dt_s",
+                self.simulation.plant_dt_s,
+                "a finite step > 0 and ≤ 1 s",
+            ));
         }
         let w = &self.controller.weights;
         for (field, value) in [
@@ -503,16 +571,15 @@ impl VehicleConfig {
             ("controller.weights.w5", w.w5),
             ("controller.weights.w6", w.w6),
         ] {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(bad(field, value, "a finite weight ≥ 0"));
+            if !(value.is_finite() && (0.0..=1e12).contains(&value)) {
+                return Err(bad(field, value, "a finite weight ≥ 0 and ≤ 1e12"));
             }
         }
-        let c = &self.controller;
-        if !(c.a_min_mps2.is_finite() && c.a_min_mps2 < 0.0) {
+        if !(c.a_min_mps2.is_finite() && c.a_min_mps2 < 0.0 && c.a_min_mps2 >= -20.0) {
             return Err(bad(
                 "controller.a_min_mps2",
                 c.a_min_mps2,
-                "a finite number < 0",
+                "a finite number < 0 and ≥ -20 (the plausible range of this parameter)",
             ));
         }
         if c.d_min_m >= c.d_max_m {
@@ -520,13 +587,6 @@ impl VehicleConfig {
                 "controller.d_min_m",
                 c.d_min_m,
                 "less than controller.d_max_m",
-            ));
-        }
-        if self.battery.power_margin > 1.0 {
-            return Err(bad(
-                "battery.power_margin",
-                self.battery.power_margin,
-                "a fraction in (0, 1]",
             ));
         }
         if !(0.0..=1.0).contains(&self.simulation.soc0) {
@@ -574,7 +634,6 @@ impl VehicleConfig {
                 ));
             }
         }
-        let b = &self.battery;
         if b.ocv_soc.len() != b.ocv_v.len() || b.ocv_soc.len() < 2 {
             return Err(bad(
                 "battery.ocv_v",
@@ -599,8 +658,12 @@ impl VehicleConfig {
             ));
         }
         for (i, &u) in b.ocv_v.iter().enumerate() {
-            if !(u.is_finite() && u > 0.0) {
-                return Err(bad(&format!("battery.ocv_v[{i}]"), u, "a voltage > 0"));
+            if !(u.is_finite() && u > 0.0 && u <= 2000.0) {
+                return Err(bad(
+                    &format!("battery.ocv_v[{i}]"),
+                    u,
+                    "a pack voltage > 0 and ≤ 2000 V",
+                ));
             }
             if i > 0 && u < b.ocv_v[i - 1] {
                 return Err(bad(
@@ -671,7 +734,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            err.contains("vehicle.mass_kg") && err.contains("> 0"),
+            err.contains("vehicle.mass_kg") && err.contains("[100, 60000]"),
             "{err}"
         );
     }

@@ -25,3 +25,15 @@ pub enum Error {
     #[error(transparent)]
     Cycle(#[from] crate::cycles::CycleError),
 }
+
+/// A number as error messages print it: plain for ordinary magnitudes,
+/// scientific (`1e308`, `1e-300`) for very large or very small ones so a
+/// message never prints hundreds of digits.
+pub fn show_f64(x: f64) -> String {
+    let a = x.abs();
+    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}

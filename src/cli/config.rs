@@ -19,6 +19,9 @@ pub fn run(cfg: &VehicleConfig, args: ConfigArgs) -> anyhow::Result<ExitCode> {
     let shown = if args.print_defaults {
         VehicleConfig::default()
     } else {
+        // The preset is checked as a car: its motor maps exist, are valid
+        // and cover the car's speed range.
+        ecodrive::models::Plant::from_config(cfg)?;
         cfg.clone()
     };
     print!("{}", shown.to_toml());

@@ -10,6 +10,16 @@ pub const BUILTIN_MAPS: &[(&str, &str)] = &[
     ("MC_PM49", include_str!("../../data/motors/MC_PM49.json")),
 ];
 
+/// Lowest efficiency a map may publish: below it the losses are more than
+/// 99 times the shaft power, which no traction motor has.
+pub const MIN_EFFICIENCY: f64 = 0.01;
+
+/// Largest torque (N·m, before scaling) a map's axis or envelope may have.
+pub const MAX_MAP_TORQUE_NM: f64 = 20_000.0;
+
+/// Largest speed (rad/s, before scaling) a map's axis may have.
+pub const MAX_MAP_SPEED_RADPS: f64 = 50_000.0;
+
 /// Error while loading or validating a motor map.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -265,6 +275,20 @@ impl MotorMap {
         let (ns, nt) = (f.speed_rad_s.len(), f.torque_nm.len());
         check_axis(&f.speed_rad_s, "speed_rad_s", &bad)?;
         check_axis(&f.torque_nm, "torque_nm", &bad)?;
+        for (name, axis, bound) in [
+            ("speed_rad_s", &f.speed_rad_s, MAX_MAP_SPEED_RADPS),
+            ("torque_nm", &f.torque_nm, MAX_MAP_TORQUE_NM),
+        ] {
+            if let Some(i) = axis.iter().position(|x| x.abs() > bound) {
+                return Err(bad(
+                    format!("{name}[{i}]"),
+                    format!(
+                        "{}, expected |value| ≤ {bound}",
+                        crate::error::show_f64(axis[i])
+                    ),
+                ));
+            }
+        }
         if f.speed_rad_s[0] < 0.0 {
             return Err(bad(
                 "speed_rad_s[0]".into(),
@@ -285,10 +309,13 @@ impl MotorMap {
                 ));
             }
             for (j, &e) in row.iter().enumerate() {
-                if !(e.is_finite() && e > 0.0 && e <= 1.0) {
+                if !(e.is_finite() && (MIN_EFFICIENCY..=1.0).contains(&e)) {
                     return Err(bad(
                         format!("efficiency[{i}][{j}]"),
-                        format!("{e}, expected an efficiency in (0, 1]"),
+                        format!(
+                            "{}, expected an efficiency in [{MIN_EFFICIENCY}, 1] (a fraction, not a percentage)",
+                            crate::error::show_f64(e)
+                        ),
                     ));
                 }
             }
@@ -304,12 +331,21 @@ impl MotorMap {
                 ));
             }
             for (i, &t) in env.iter().enumerate() {
-                if !(t.is_finite() && t >= 0.0) {
+                if !(t.is_finite() && (0.0..=MAX_MAP_TORQUE_NM).contains(&t)) {
                     return Err(bad(
                         format!("{name}[{i}]"),
-                        format!("{t}, expected a torque magnitude ≥ 0"),
+                        format!(
+                            "{}, expected a torque magnitude in [0, {MAX_MAP_TORQUE_NM}] N·m",
+                            crate::error::show_f64(t)
+                        ),
                     ));
                 }
+            }
+            if !env.iter().any(|&t| t > 0.0) {
+                return Err(bad(
+                    name.into(),
+                    "all zero, expected a positive envelope at some speed".into(),
+                ));
             }
         }
         // Index of the lowest positive torque column and speed row.

@@ -166,7 +166,13 @@ impl Plant {
 impl Plant {
     /// Build the plant of a vehicle preset (loads both motor maps).
     pub fn from_config(cfg: &crate::config::VehicleConfig) -> Result<Self, crate::Error> {
-        let load = |spec: &crate::config::MotorSpec| {
+        let preset = cfg
+            .source_path
+            .clone()
+            .unwrap_or_else(|| std::path::PathBuf::from("<built-in>"));
+        // The top motor speed the car reaches, n·v_max, rad/s.
+        let omega_top = cfg.vehicle.ratio_per_m * cfg.controller.v_max_mps;
+        let load = |which: &str, spec: &crate::config::MotorSpec| {
             let is_builtin = crate::maps::BUILTIN_MAPS
                 .iter()
                 .any(|(n, _)| *n == spec.map);
@@ -175,13 +181,37 @@ impl Plant {
             } else {
                 cfg.resolve_map_path(&spec.map).display().to_string()
             };
-            crate::maps::MotorMap::load(&name, spec.torque_scale, spec.speed_scale)
+            let err = |source| crate::config::ConfigError::Motor {
+                path: preset.clone(),
+                field: format!("motors.{which}.map"),
+                map: spec.map.clone(),
+                source,
+            };
+            let m = crate::maps::MotorMap::load(&name, spec.torque_scale, spec.speed_scale)
+                .map_err(err)?;
+            let top = m.speed.last().copied().unwrap_or(0.0);
+            // The plant would extrapolate the map beyond its last speed.
+            if top < omega_top * (1.0 - 1e-9) {
+                return Err(err(crate::maps::MapError::Invalid {
+                    path: std::path::PathBuf::from(&name),
+                    field: "speed_rad_s".into(),
+                    message: format!(
+                        "the map ends at {top:.1} rad/s (× motors.{which}.speed_scale = {}), below the car's top motor speed n·v_max = {:.2} 1/m × {:.2} m/s = {omega_top:.1} rad/s (vehicle.ratio_per_m × controller.v_max_mps); raise motors.{which}.speed_scale to ≥ {:.3}, use a map that reaches {omega_top:.0} rad/s, or lower controller.v_max_mps to ≤ {:.2} m/s",
+                        spec.speed_scale,
+                        cfg.vehicle.ratio_per_m,
+                        cfg.controller.v_max_mps,
+                        spec.speed_scale * omega_top / top.max(1e-300),
+                        top / cfg.vehicle.ratio_per_m,
+                    ),
+                }));
+            }
+            Ok(m)
         };
         Ok(Self {
             vehicle: Vehicle::new(cfg.vehicle.clone()),
             drivetrain: Drivetrain {
-                front: load(&cfg.motors.front)?,
-                rear: load(&cfg.motors.rear)?,
+                front: load("front", &cfg.motors.front)?,
+                rear: load("rear", &cfg.motors.rear)?,
                 ratio_per_m: cfg.vehicle.ratio_per_m,
                 brake_max_n: cfg.vehicle.brake_force_max_n,
             },
