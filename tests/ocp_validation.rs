@@ -74,7 +74,7 @@ fn ocp_rejects_nan_and_contradictions() {
 fn ocp_rejects_bad_json_with_message() {
     let t = text("cruise_12.json").replacen("\"horizon\"", "\"horizonx\"", 1);
     match OcpInstance::from_json(&t) {
-        Err(OcpReadError::Json(e)) => assert!(e.to_string().contains("horizon")),
+        Err(e @ OcpReadError::Json { .. }) => assert!(e.to_string().contains("horizon")),
         other => panic!("expected a JSON error, got {other:?}"),
     }
     // NaN is not JSON

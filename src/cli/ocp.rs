@@ -26,7 +26,7 @@ pub enum OcpCommand {
         #[arg(long)]
         out: Option<PathBuf>,
         /// Wall-time budget, s.
-        #[arg(long, default_value_t = 10.0, value_parser = super::values::positive)]
+        #[arg(long, default_value_t = 10.0, value_parser = super::values::positive, allow_hyphen_values = true)]
         max_time: f64,
         /// Solve without `T_f·T_r ≥ 0` (relaxed) and report how much the
         /// relaxed plan violates it.

@@ -135,6 +135,21 @@ pub fn run_cmd(cfg: &VehicleConfig, args: RunArgs) -> anyhow::Result<ExitCode> {
     }
     print_summary(&s);
     println!("wrote {}", args.out.display());
+    let missing: Vec<usize> = args
+        .export_ocp
+        .iter()
+        .copied()
+        .filter(|k| !res.exported.iter().any(|(e, _, _)| e == k))
+        .collect();
+    if !missing.is_empty() {
+        anyhow::bail!(
+            "--export-ocp {}: the run had {} MPC updates (indices 0..={}), so nothing was exported for {}; the other outputs are written",
+            missing.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(" "),
+            res.updates.len(),
+            res.updates.len().saturating_sub(1),
+            if missing.len() == 1 { "it" } else { "them" }
+        );
+    }
     let ok = s.collisions == 0 && s.red_crossings == 0;
     Ok(if ok {
         ExitCode::SUCCESS

@@ -42,13 +42,13 @@ pub enum ScenarioCommand {
         #[arg(long)]
         yellow_is_red: bool,
         /// Largest acceleration allowed, m/s².
-        #[arg(long, default_value_t = AuditLimits::default().max_accel_mps2, value_parser = super::values::positive)]
+        #[arg(long, default_value_t = AuditLimits::default().max_accel_mps2, value_parser = super::values::positive, allow_hyphen_values = true)]
         max_accel: f64,
         /// Largest deceleration allowed (positive), m/s².
-        #[arg(long, default_value_t = AuditLimits::default().max_decel_mps2, value_parser = super::values::positive)]
+        #[arg(long, default_value_t = AuditLimits::default().max_decel_mps2, value_parser = super::values::positive, allow_hyphen_values = true)]
         max_decel: f64,
         /// Jerk amplitude that makes a reversal count as chatter, m/s³.
-        #[arg(long, default_value_t = AuditLimits::default().chatter_jerk_mps3, value_parser = super::values::positive)]
+        #[arg(long, default_value_t = AuditLimits::default().chatter_jerk_mps3, value_parser = super::values::positive, allow_hyphen_values = true)]
         chatter_jerk: f64,
         /// Most chatter reversals allowed in any 1 s window.
         #[arg(long, default_value_t = AuditLimits::default().max_reversals_per_s)]
@@ -86,10 +86,10 @@ pub enum ScenarioCommand {
         #[arg(long)]
         name: Option<String>,
         /// Vehicle length, m.
-        #[arg(long, default_value_t = 5.0, value_parser = super::values::vehicle_length)]
+        #[arg(long, default_value_t = 5.0, value_parser = super::values::vehicle_length, allow_hyphen_values = true)]
         length: f64,
         /// Signal timeline kept past the trip end, s.
-        #[arg(long, default_value_t = 60.0, value_parser = super::values::non_negative)]
+        #[arg(long, default_value_t = 60.0, value_parser = super::values::non_negative, allow_hyphen_values = true)]
         lookahead: f64,
         /// Generator command to record in the metadata.
         #[arg(long)]

@@ -57,6 +57,7 @@ fn index_text(i: &Option<usize>) -> String {
 
 /// Horizon: `n` steps of `dt` seconds.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Horizon {
     /// Number of steps.
     pub n: usize,
@@ -66,6 +67,7 @@ pub struct Horizon {
 
 /// Longitudinal vehicle parameters.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Vehicle {
     /// Mass, kg.
     pub mass: f64,
@@ -83,6 +85,7 @@ pub struct Vehicle {
 
 /// Battery (Rint model) parameters.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Battery {
     /// Open-circuit voltage, V.
     pub u_oc: f64,
@@ -111,6 +114,7 @@ pub enum PolyKind {
 
 /// Bivariate motor power polynomial in scaled speed and torque.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct MotorPoly {
     /// `loss` or `power`.
     pub kind: PolyKind,
@@ -125,6 +129,7 @@ pub struct MotorPoly {
 /// Speed-dependent torque envelope, linear interpolation in ω, constant
 /// beyond its ends.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Envelope {
     /// Ascending speeds, rad/s.
     pub omega: Vec<f64>,
@@ -136,6 +141,7 @@ pub struct Envelope {
 
 /// One motor.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Motor {
     /// Electric power model.
     pub poly: MotorPoly,
@@ -145,6 +151,7 @@ pub struct Motor {
 
 /// Both motors.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Motors {
     /// Front motor.
     pub front: Motor,
@@ -154,6 +161,7 @@ pub struct Motors {
 
 /// Bounds.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Limits {
     /// Minimum acceleration, m/s².
     pub a_min: f64,
@@ -171,6 +179,7 @@ pub struct Limits {
 
 /// Car-following parameters.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct CarFollowing {
     /// Minimum following distance, m.
     pub d_min: f64,
@@ -187,6 +196,7 @@ pub struct CarFollowing {
 
 /// Cost weights.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Weights {
     /// Acceleration weight, s⁴/m².
     pub w1: f64,
@@ -204,6 +214,7 @@ pub struct Weights {
 
 /// Initial state and the torques applied now.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Initial {
     /// Position, m.
     pub d: f64,
@@ -219,6 +230,7 @@ pub struct Initial {
 
 /// Predicted lead vehicle.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct Lead {
     /// Rear-bumper position at k = 0..n, m.
     pub d: Vec<f64>,
@@ -228,6 +240,7 @@ pub struct Lead {
 
 /// Options.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct OcpOptions {
     /// Impose `T_f·T_r ≥ 0`.
     #[serde(default = "yes")]
@@ -249,6 +262,7 @@ impl Default for OcpOptions {
 /// One MPC update's optimal control problem, `ecodrive-ocp/1`. This is the
 /// public OCP type: builders fill it, solvers read it.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
 pub struct OcpInstance {
     /// Always `ecodrive-ocp/1`.
     pub format: String,
@@ -594,7 +608,14 @@ fn validate_motor(name: &str, m: &Motor) -> Result<(), InstanceError> {
 impl OcpInstance {
     /// Parse and validate a JSON document.
     pub fn from_json(text: &str) -> Result<Self, OcpReadError> {
-        let inst: OcpInstance = serde_json::from_str(text).map_err(OcpReadError::Json)?;
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let inst: OcpInstance = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            OcpReadError::Json {
+                path,
+                source: e.into_inner(),
+            }
+        })?;
         inst.validate().map_err(OcpReadError::Invalid)?;
         Ok(inst)
     }
@@ -1017,9 +1038,14 @@ impl OcpInstance {
 /// Reading an instance failed.
 #[derive(Debug, Error)]
 pub enum OcpReadError {
-    /// Not valid JSON or wrong field types.
-    #[error("instance JSON: {0}")]
-    Json(serde_json::Error),
+    /// Not valid JSON, a wrong field type or an unknown field.
+    #[error("instance JSON: field `{path}`: {source}")]
+    Json {
+        /// Path of the offending field (`.` for the document itself).
+        path: String,
+        /// The parser's message (line, column, what was expected).
+        source: serde_json::Error,
+    },
     /// Parsed but invalid.
     #[error("invalid instance: {0}")]
     Invalid(InstanceError),

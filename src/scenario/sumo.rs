@@ -246,14 +246,30 @@ fn stop_offset_applies(e: &BytesStart) -> bool {
     has(b"vClasses").unwrap_or(true) && !has(b"exceptions").unwrap_or(false)
 }
 
-fn grade_pieces(shape: &str, length: f64) -> Vec<(f64, f64)> {
+/// Grade pieces `(from_m, grade_rad)` of a lane from its `shape`
+/// attribute; an error names the point that does not parse.
+fn grade_pieces(shape: &str, length: f64) -> Result<Vec<(f64, f64)>, String> {
     // SUMO writes "x,y,z", but omits z for points at z = 0 ("x,y").
-    let mut pts: Vec<Vec<f64>> = shape
-        .split_whitespace()
-        .map(|p| p.split(',').filter_map(|c| c.parse().ok()).collect())
-        .collect();
-    if pts.len() < 2 || pts.iter().all(|p| p.len() < 3) || pts.iter().any(|p| p.len() < 2) {
-        return vec![(0.0, 0.0)];
+    let mut pts: Vec<Vec<f64>> = Vec::new();
+    for (i, p) in shape.split_whitespace().enumerate() {
+        let c: Result<Vec<f64>, _> = p.split(',').map(|c| c.trim().parse::<f64>()).collect();
+        match c {
+            Ok(c) if (2..=3).contains(&c.len()) && c.iter().all(|x| x.is_finite()) => pts.push(c),
+            _ => {
+                return Err(format!(
+                    "point {i} `{p}`: expected `x,y` or `x,y,z` with finite numbers"
+                ))
+            }
+        }
+    }
+    if pts.len() < 2 {
+        return Err(format!(
+            "{} point(s): expected at least 2 points `x,y[,z] x,y[,z] …`",
+            pts.len()
+        ));
+    }
+    if pts.iter().all(|p| p.len() < 3) {
+        return Ok(vec![(0.0, 0.0)]);
     }
     for p in &mut pts {
         p.resize(3, 0.0);
@@ -274,7 +290,7 @@ fn grade_pieces(shape: &str, length: f64) -> Vec<(f64, f64)> {
         out.push((at * scale, g));
         at += l;
     }
-    out
+    Ok(out)
 }
 
 impl Network {
@@ -310,7 +326,12 @@ impl Network {
                         let el = format!("<lane id=\"{id}\">");
                         let length = num(&file, &el, "length", attr(e, b"length"))?;
                         let speed = num(&file, &el, "speed", attr(e, b"speed"))?;
-                        let grade = grade_pieces(&attr(e, b"shape").unwrap_or_default(), length);
+                        let shape = attr(e, b"shape").ok_or_else(|| {
+                            ScenarioError::invalid(&file, &el, "shape", "the attribute", "none")
+                        })?;
+                        let grade = grade_pieces(&shape, length).map_err(|m| {
+                            ScenarioError::invalid(&file, &el, "shape", m, format!("{shape:?}"))
+                        })?;
                         let ix = net.lanes.len();
                         net.lane_ix.insert(id.clone(), ix);
                         net.lanes.push(Lane {
@@ -481,6 +502,10 @@ struct Fcd {
     seed: Option<u64>,
 }
 
+/// Negative FCD speeds down to this magnitude (m/s) are SUMO's rounding of
+/// a standstill and read as 0; below it the record is an error.
+pub const FCD_SPEED_TOL: f64 = 1e-3;
+
 fn read_fcd(path: &Path, vehicle: &str) -> Result<Fcd, ScenarioError> {
     let file = path.display().to_string();
     let mut records = Vec::new();
@@ -536,11 +561,23 @@ fn read_fcd(path: &Path, vehicle: &str) -> Result<Fcd, ScenarioError> {
                                 "none",
                             )
                         })?;
+                        let speed = num(&file, &el, "speed", speed)?;
+                        // SUMO prints speeds rounded to its output precision;
+                        // anything below −FCD_SPEED_TOL is not a rounding of 0.
+                        if speed < -FCD_SPEED_TOL {
+                            return Err(ScenarioError::invalid(
+                                &file,
+                                &el,
+                                "speed",
+                                format!("a speed ≥ 0 (≥ −{FCD_SPEED_TOL} m/s is read as 0)"),
+                                format!("{speed}"),
+                            ));
+                        }
                         records.push(Record {
                             time,
                             lane,
                             pos: num(&file, &el, "pos", pos)?,
-                            speed: num(&file, &el, "speed", speed)?,
+                            speed: speed.max(0.0),
                         });
                     }
                 }
@@ -584,7 +621,15 @@ fn read_tls(
         |e, _| {
             if e.name().as_ref() == b"tlsState" {
                 count += 1;
-                let id = attr(e, b"id").unwrap_or_default();
+                let id = attr(e, b"id").ok_or_else(|| {
+                    ScenarioError::invalid(
+                        &file,
+                        format!("<tlsState> #{count}"),
+                        "id",
+                        "the attribute (the traffic light's id)",
+                        "none",
+                    )
+                })?;
                 if !wanted.contains(&id) {
                     return Ok(());
                 }
