@@ -51,13 +51,19 @@ pub enum Command {
 /// Run a parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     let top = cli.vehicle;
+    if let (Some(p), Command::Scenario(_) | Command::Ocp(_)) = (&top, &cli.command) {
+        anyhow::bail!(
+            "--vehicle {}: `scenario` and `ocp` do not use a vehicle preset (an OCP instance carries its own vehicle); --vehicle applies to motors, baseline, config, run, reproduce and sweep",
+            p.display()
+        );
+    }
     let cfg = |p: &PresetArg| load_config(p.vehicle.as_deref().or(top.as_deref()));
     match cli.command {
         Command::Motors(a) => motors::run(&cfg(&a.preset)?, a),
         Command::Baseline(a) => baseline::run(&cfg(&a.preset)?, a),
         Command::Config(a) => config::run(&cfg(&a.preset)?, a),
         Command::Scenario(a) => scenario::run(a).map(|()| ExitCode::SUCCESS),
-        Command::Ocp(a) => ocp::run(a).map(|()| ExitCode::SUCCESS),
+        Command::Ocp(a) => ocp::run(a),
         Command::Run(a) => run::run_cmd(&cfg(&a.preset)?, a),
         Command::Reproduce(a) => reproduce::run(&cfg(&a.preset)?, a),
         Command::Sweep(a) => sweep::run(&cfg(&a.preset)?, a),

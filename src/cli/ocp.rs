@@ -60,8 +60,23 @@ pub enum OcpCommand {
     },
 }
 
+/// Exit code of `ecodrive ocp solve` for a solver status: 0 optimal or
+/// acceptable, 3 infeasible, 4 iteration limit, 5 time limit, 6 numerical
+/// failure (1 and 2 keep their meaning for every command: checks failed,
+/// usage or input error). The solution document is written in every case.
+pub fn solve_exit_code(status: ecodrive::solver::Status) -> u8 {
+    use ecodrive::solver::Status;
+    match status {
+        Status::Optimal | Status::Acceptable => 0,
+        Status::Infeasible => 3,
+        Status::MaxIterations => 4,
+        Status::MaxTime => 5,
+        Status::NumericalFailure => 6,
+    }
+}
+
 /// Run `ecodrive ocp`.
-pub fn run(args: OcpArgs) -> anyhow::Result<()> {
+pub fn run(args: OcpArgs) -> anyhow::Result<std::process::ExitCode> {
     match args.command {
         OcpCommand::Solve {
             instance,
@@ -108,7 +123,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                 res.solve_time_s * 1e3,
                 res.max_violation
             );
-            Ok(())
+            Ok(std::process::ExitCode::from(solve_exit_code(res.status)))
         }
         OcpCommand::Bench {
             template,
@@ -152,7 +167,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                     st.worst_violation
                 );
             }
-            Ok(())
+            Ok(std::process::ExitCode::SUCCESS)
         }
     }
 }
