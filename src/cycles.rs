@@ -73,7 +73,7 @@ impl SpeedTrace {
         if !path.exists() {
             return Err(CycleError::Unknown(name_or_path.into()));
         }
-        let text = std::fs::read_to_string(path).map_err(|source| CycleError::Io {
+        let text = crate::io::read_text(path).map_err(|source| CycleError::Io {
             path: path.into(),
             source,
         })?;
@@ -92,6 +92,7 @@ impl SpeedTrace {
             field: field.into(),
             message,
         };
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut rdr = csv::ReaderBuilder::new()
             .comment(Some(b'#'))
             .trim(csv::Trim::All)

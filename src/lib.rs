@@ -39,6 +39,7 @@ pub mod baseline;
 pub mod config;
 pub mod cycles;
 pub mod error;
+pub mod io;
 pub mod limits;
 pub mod maps;
 pub mod models;

@@ -2,7 +2,6 @@
 //! errors, the split ranking, the reference's two claims checked on the
 //! maps, and one efficiency-map figure per motor.
 
-use anyhow::Context;
 use ecodrive::config::VehicleConfig;
 use ecodrive::maps::MotorMap;
 use ecodrive::models::Plant;
@@ -25,6 +24,10 @@ pub struct MotorsArgs {
     /// Print the summary as JSON instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Write into a non-empty output directory that ecodrive did not make
+    /// (its files are left alone; ours are written beside them).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Mean efficiency of a motor over `n` torques spread over (0.1…0.9)·`t_top`
@@ -41,6 +44,10 @@ fn mean_efficiency(m: &MotorMap, w: f64, t_top: f64, n: usize) -> f64 {
 
 /// Run `ecodrive motors`.
 pub fn run(cfg: &VehicleConfig, args: MotorsArgs) -> anyhow::Result<ExitCode> {
+    if let Some(p) = &args.export_ocp_motors {
+        ecodrive::io::check_output_file(p)?;
+    }
+    let out = ecodrive::io::OutputDir::prepare(&args.out, args.force)?;
     let plant = Plant::from_config(cfg)?;
     let d = &plant.drivetrain;
     let v_max = cfg.controller.v_max_mps;
@@ -54,8 +61,7 @@ pub fn run(cfg: &VehicleConfig, args: MotorsArgs) -> anyhow::Result<ExitCode> {
             "front": {"poly": sur.front, "envelope": env(&d.front)},
             "rear": {"poly": sur.rear, "envelope": env(&d.rear)},
         });
-        std::fs::write(p, serde_json::to_string_pretty(&doc)?)
-            .with_context(|| format!("writing {}", p.display()))?;
+        super::run::write_file(p, serde_json::to_string_pretty(&doc)?)?;
     }
 
     // The reference's two claims, evaluated on these maps.
@@ -167,8 +173,6 @@ pub fn run(cfg: &VehicleConfig, args: MotorsArgs) -> anyhow::Result<ExitCode> {
         }
     }
 
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
     for (axle, m) in [("front", &d.front), ("rear", &d.rear)] {
         let path = args.out.join(format!("efficiency_{axle}_{}.png", m.name));
         let title = format!(
@@ -180,5 +184,6 @@ pub fn run(cfg: &VehicleConfig, args: MotorsArgs) -> anyhow::Result<ExitCode> {
             println!("wrote {}", path.display());
         }
     }
+    out.finish()?;
     Ok(ExitCode::SUCCESS)
 }

@@ -84,7 +84,10 @@ pub fn run(args: OcpArgs) -> anyhow::Result<std::process::ExitCode> {
             max_time,
             relaxed,
         } => {
-            let text = std::fs::read_to_string(&instance)
+            if let Some(p) = &out {
+                ecodrive::io::check_output_file(p)?;
+            }
+            let text = ecodrive::io::read_text(&instance)
                 .with_context(|| format!("reading {}", instance.display()))?;
             let mut inst = OcpInstance::from_json(&text)
                 .with_context(|| format!("in {}", instance.display()))?;
@@ -98,9 +101,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<std::process::ExitCode> {
             let res = solve_instance(&inst, &opts, None);
             let doc = serde_json::to_string(&res.to_solution())?;
             match out {
-                Some(p) => {
-                    std::fs::write(&p, doc).with_context(|| format!("writing {}", p.display()))?
-                }
+                Some(p) => super::run::write_file(&p, doc)?,
                 None => println!("{doc}"),
             }
             if relaxed {
@@ -133,7 +134,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<std::process::ExitCode> {
             cold,
             mpc,
         } => {
-            let text = std::fs::read_to_string(&template)
+            let text = ecodrive::io::read_text(&template)
                 .with_context(|| format!("reading {}", template.display()))?;
             let inst = OcpInstance::from_json(&text)
                 .with_context(|| format!("in {}", template.display()))?;

@@ -43,11 +43,16 @@ pub struct ReproduceArgs {
     /// Master seed of the noise study.
     #[arg(long, default_value_t = 0)]
     pub noise_master_seed: u64,
+    /// Write into a non-empty output directory that ecodrive did not make
+    /// (its files are left alone; ours are written beside them).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Run `ecodrive reproduce`.
 pub fn run(cfg: &VehicleConfig, args: ReproduceArgs) -> anyhow::Result<ExitCode> {
     let t0 = Instant::now();
+    let out = ecodrive::io::OutputDir::prepare(&args.out, args.force)?;
     let plant = Plant::from_config(cfg)?;
     let sur = plant
         .drivetrain
@@ -76,13 +81,11 @@ pub fn run(cfg: &VehicleConfig, args: ReproduceArgs) -> anyhow::Result<ExitCode>
     });
     bar.finish_and_clear();
     let wall = t0.elapsed().as_secs_f64();
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
-    let mut w = csv::Writer::from_path(args.out.join("runs.csv"))?;
-    for o in &outcomes {
-        w.serialize(&o.summary)?;
-    }
-    w.flush()?;
+    let summaries: Vec<_> = outcomes.iter().map(|o| &o.summary).collect();
+    super::run::write_file(
+        &args.out.join("runs.csv"),
+        super::run::csv_bytes(&summaries)?,
+    )?;
     for o in outcomes
         .iter()
         .filter(|o| o.scenario.reference_analog.is_some())
@@ -107,7 +110,8 @@ pub fn run(cfg: &VehicleConfig, args: ReproduceArgs) -> anyhow::Result<ExitCode>
         md.push_str(&nmd);
         bad_noise = bad;
     }
-    std::fs::write(args.out.join("report.md"), &md)?;
+    super::run::write_file(&args.out.join("report.md"), &md)?;
+    out.finish()?;
     // The benefit table to the terminal.
     for line in md.lines().skip(4).take_while(|l| !l.starts_with("R_m is")) {
         println!("{line}");

@@ -34,6 +34,10 @@ pub struct RunArgs {
     /// Skip the figures.
     #[arg(long)]
     pub no_figures: bool,
+    /// Write into a non-empty output directory that ecodrive did not make
+    /// (its files are left alone; ours are written beside them).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Simulation options from the command line.
@@ -81,35 +85,34 @@ pub fn print_summary(s: &Summary) {
     }
 }
 
-/// Write timeseries.csv and summary.json of a run into `dir`.
-pub fn write_outputs(dir: &Path, res: &SimResult, s: &Summary) -> anyhow::Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    let ts = dir.join("timeseries.csv");
-    let mut w = csv::Writer::from_path(&ts).with_context(|| format!("writing {}", ts.display()))?;
-    for r in &res.steps {
+/// Serialize `rows` as CSV (header from the first row's fields).
+pub fn csv_bytes<T: serde::Serialize>(rows: &[T]) -> anyhow::Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
         w.serialize(r)?;
     }
-    w.flush()?;
-    let sj = dir.join("summary.json");
-    std::fs::write(&sj, serde_json::to_string_pretty(s)?)
-        .with_context(|| format!("writing {}", sj.display()))?;
-    let cj = dir.join("crossings.csv");
-    let mut w = csv::Writer::from_path(&cj)?;
-    for c in &res.crossings {
-        w.serialize(c)?;
-    }
-    w.flush()?;
-    let uj = dir.join("updates.csv");
-    let mut w = csv::Writer::from_path(&uj)?;
-    for u in &res.updates {
-        w.serialize(u)?;
-    }
-    w.flush()?;
+    Ok(w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?)
+}
+
+/// Write `bytes` to `path` atomically, naming the file on error.
+pub fn write_file(path: &Path, bytes: impl AsRef<[u8]>) -> anyhow::Result<()> {
+    ecodrive::io::write_atomic(path, bytes).with_context(|| format!("writing {}", path.display()))
+}
+
+/// Write timeseries.csv, summary.json, crossings.csv and updates.csv of a
+/// run into `dir` (each atomically).
+pub fn write_outputs(dir: &Path, res: &SimResult, s: &Summary) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    write_file(&dir.join("timeseries.csv"), csv_bytes(&res.steps)?)?;
+    write_file(&dir.join("summary.json"), serde_json::to_string_pretty(s)?)?;
+    write_file(&dir.join("crossings.csv"), csv_bytes(&res.crossings)?)?;
+    write_file(&dir.join("updates.csv"), csv_bytes(&res.updates)?)?;
     Ok(())
 }
 
 /// Run `ecodrive run`.
 pub fn run_cmd(cfg: &VehicleConfig, args: RunArgs) -> anyhow::Result<ExitCode> {
+    let out = ecodrive::io::OutputDir::prepare(&args.out, args.force)?;
     let plant = Plant::from_config(cfg)?;
     let sur = plant
         .drivetrain
@@ -126,13 +129,13 @@ pub fn run_cmd(cfg: &VehicleConfig, args: RunArgs) -> anyhow::Result<ExitCode> {
             .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
             .collect();
         let p = args.out.join(format!("ocp_update{k:04}_{safe}.json"));
-        std::fs::write(&p, serde_json::to_string(inst)?)
-            .with_context(|| format!("writing {}", p.display()))?;
+        write_file(&p, serde_json::to_string(inst)?)?;
         println!("wrote {}", p.display());
     }
     if !args.no_figures {
         ecodrive::report::run_plots::draw_all(&plant, &sc, &res, &args.out)?;
     }
+    out.finish()?;
     print_summary(&s);
     println!("wrote {}", args.out.display());
     let missing: Vec<usize> = args

@@ -272,6 +272,7 @@ fn run_inner(args: ScenarioArgs) -> Result<()> {
             scenario: name,
             out: png,
         } => {
+            ecodrive::io::check_output_file(&png)?;
             let sc = load(&name)?;
             scenario::plot::plot(&sc, &png).with_context(|| format!("cannot plot {name}"))?;
             eprintln!("wrote {}", png.display());
@@ -298,6 +299,9 @@ fn run_inner(args: ScenarioArgs) -> Result<()> {
                 sumo_version,
                 seed,
             };
+            if let Some(p) = &dest {
+                ecodrive::io::check_output_file(p)?;
+            }
             let t = std::time::Instant::now();
             let sc = sumo::import(&net, &fcd, &tls, &vehicle, &opts)
                 .with_context(|| format!("cannot import vehicle `{vehicle}` from SUMO"))?;

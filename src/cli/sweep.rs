@@ -80,6 +80,10 @@ pub struct SweepArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Write into a non-empty output directory that ecodrive did not make
+    /// (its files are left alone; ours are written beside them).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Sweep subcommands.
@@ -95,9 +99,14 @@ pub struct MergeArgs {
     /// Shard output directories (each with sweep.json and sweep.csv).
     #[arg(required = true)]
     pub dirs: Vec<PathBuf>,
-    /// Output directory of the merged table.
+    /// Output directory of the merged table (not one of the shard
+    /// directories).
     #[arg(long, default_value = "out/sweep")]
     pub out: PathBuf,
+    /// Write into a non-empty output directory that ecodrive did not make
+    /// (its files are left alone; ours are written beside them).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// The grid from the file or the flags (σ × μ × P_s product).
@@ -137,6 +146,7 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
         Some(s) => Shard::parse(s)?,
         None => Shard::ALL,
     };
+    let out = ecodrive::io::OutputDir::prepare(&args.out, args.force)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()
@@ -206,8 +216,8 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
             manifest.threads
         ),
     );
-    let rp = args.out.join("report.md");
-    std::fs::write(&rp, &md).with_context(|| format!("writing {}", rp.display()))?;
+    super::run::write_file(&args.out.join("report.md"), &md)?;
+    out.finish()?;
     print!("{md}");
     println!(
         "{} runs in {wall:.1} s ({:.1} runs/min); tables in {}",
@@ -224,6 +234,18 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn run_merge(args: MergeArgs) -> anyhow::Result<ExitCode> {
+    // The merged table must not replace one of its inputs.
+    if let Ok(out) = args.out.canonicalize() {
+        for d in &args.dirs {
+            if d.canonicalize().is_ok_and(|d| d == out) {
+                bail!(
+                    "--out {} is the shard directory {}: merging into it would overwrite that shard; choose another --out",
+                    args.out.display(),
+                    d.display()
+                );
+            }
+        }
+    }
     let mut parts = Vec::new();
     for d in &args.dirs {
         parts.push(read_dir(d).with_context(|| format!("reading shard {}", d.display()))?);
@@ -232,13 +254,14 @@ fn run_merge(args: MergeArgs) -> anyhow::Result<ExitCode> {
         bail!("no shard directory given");
     }
     let (m, t) = merge(&parts)?;
+    let out = ecodrive::io::OutputDir::prepare(&args.out, args.force)?;
     write_dir(&args.out, &t, &m).with_context(|| format!("writing {}", args.out.display()))?;
     let md = markdown(
         &t,
         &format!("ecodrive sweep, {} shards merged", parts.len()),
     );
-    let rp = args.out.join("report.md");
-    std::fs::write(&rp, &md).with_context(|| format!("writing {}", rp.display()))?;
+    super::run::write_file(&args.out.join("report.md"), &md)?;
+    out.finish()?;
     print!("{md}");
     println!(
         "merged {} shards, {} runs, into {}",

@@ -218,7 +218,7 @@ impl MotorMap {
                     .join(", "),
             });
         }
-        let text = std::fs::read_to_string(path).map_err(|source| MapError::Io {
+        let text = crate::io::read_text(path).map_err(|source| MapError::Io {
             path: path.to_path_buf(),
             source,
         })?;

@@ -45,6 +45,16 @@ impl PlotError {
     }
 }
 
+/// Draw a figure with `draw` into a temporary file beside `path`, then
+/// rename it to `path` (see [`crate::io::write_atomic_with`]): an
+/// interrupted run never leaves a half-written PNG.
+pub fn atomic_figure(
+    path: &std::path::Path,
+    draw: impl FnOnce(&std::path::Path) -> Result<(), PlotError>,
+) -> Result<(), PlotError> {
+    crate::io::write_atomic_with(path, draw, |e| PlotError::new(path, e))
+}
+
 #[cfg(test)]
 mod tests {
     use plotters::prelude::*;

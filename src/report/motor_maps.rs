@@ -42,6 +42,18 @@ pub fn draw_efficiency_map(
     points: &[PointSet<'_>],
     path: &Path,
 ) -> Result<(), PlotError> {
+    crate::report::atomic_figure(path, |p| {
+        draw_efficiency_map_to(map, title, omega_reach, points, p)
+    })
+}
+
+fn draw_efficiency_map_to(
+    map: &MotorMap,
+    title: &str,
+    omega_reach: f64,
+    points: &[PointSet<'_>],
+    path: &Path,
+) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
     let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();

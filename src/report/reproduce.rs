@@ -138,6 +138,10 @@ pub fn markdown(outcomes: &[RunOutcome], wall_s: f64, machine: &str) -> String {
 
 /// Horizontal bar chart of R_SOC, same-segment saving and R_m per vehicle.
 pub fn distribution_figure(outcomes: &[RunOutcome], path: &Path) -> Result<(), PlotError> {
+    crate::report::atomic_figure(path, |p| distribution_figure_to(outcomes, p))
+}
+
+fn distribution_figure_to(outcomes: &[RunOutcome], path: &Path) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
     let mut rows: Vec<&RunOutcome> = outcomes.iter().collect();
@@ -288,6 +292,14 @@ pub fn noise_figure(
     ideal_r_soc_pct: Option<f64>,
     path: &Path,
 ) -> Result<(), PlotError> {
+    crate::report::atomic_figure(path, |p| noise_figure_to(table, ideal_r_soc_pct, p))
+}
+
+fn noise_figure_to(
+    table: &crate::study::sweep::Table,
+    ideal_r_soc_pct: Option<f64>,
+    path: &Path,
+) -> Result<(), PlotError> {
     use crate::study::sweep::reference_noise_configs;
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
@@ -426,6 +438,17 @@ pub fn noise_figure(
 /// updates 0..`draws` of seed `seed`) against the truth, at the update time
 /// `t0_s` where the lead's speed varies most over the horizon.
 pub fn prediction_figure(
+    sc: &crate::scenario::Scenario,
+    n: usize,
+    dt_s: f64,
+    draws: usize,
+    seed: u64,
+    path: &Path,
+) -> Result<(), PlotError> {
+    crate::report::atomic_figure(path, |p| prediction_figure_to(sc, n, dt_s, draws, seed, p))
+}
+
+fn prediction_figure_to(
     sc: &crate::scenario::Scenario,
     n: usize,
     dt_s: f64,

@@ -349,9 +349,10 @@ pub fn draw_all(
     dir: &Path,
 ) -> Result<(), PlotError> {
     init_fonts();
-    time_space(sc, res, &dir.join("time_space.png"))?;
-    states(sc, res, &dir.join("states.png"))?;
-    powertrain(sc, res, &dir.join("powertrain.png"))?;
+    use super::atomic_figure;
+    atomic_figure(&dir.join("time_space.png"), |p| time_space(sc, res, p))?;
+    atomic_figure(&dir.join("states.png"), |p| states(sc, res, p))?;
+    atomic_figure(&dir.join("powertrain.png"), |p| powertrain(sc, res, p))?;
     let d = &plant.drivetrain;
     let w_reach = res
         .steps

@@ -6,7 +6,7 @@ use super::{
     LeadSample, Metadata, RoutePiece, RouteProfile, Scenario, ScenarioError, Signal, FORMAT_VERSION,
 };
 use serde::{Deserialize, Serialize};
-use std::io::{Read, Write};
+use std::io::Write;
 use std::path::Path;
 
 /// Column names of `lead.samples`, in order.
@@ -111,23 +111,11 @@ fn profile(p: &[PieceFile]) -> RouteProfile {
 /// Decode bytes that are either plain UTF-8 JSON or gzip'd JSON (detected
 /// by the gzip magic number).
 pub fn from_bytes(bytes: &[u8], file: &str) -> Result<Scenario, ScenarioError> {
-    let text = if bytes.starts_with(&[0x1f, 0x8b]) {
-        let mut s = String::new();
-        flate2::read::GzDecoder::new(bytes)
-            .read_to_string(&mut s)
-            .map_err(|e| ScenarioError::Syntax {
-                file: file.to_string(),
-                location: "gzip stream".into(),
-                message: e.to_string(),
-            })?;
-        s
-    } else {
-        String::from_utf8(bytes.to_vec()).map_err(|e| ScenarioError::Syntax {
-            file: file.to_string(),
-            location: format!("byte offset {}", e.utf8_error().valid_up_to()),
-            message: "not UTF-8 text".into(),
-        })?
-    };
+    let text = crate::io::decode_text(bytes.to_vec()).map_err(|e| ScenarioError::Syntax {
+        file: file.to_string(),
+        location: "file".into(),
+        message: e.to_string(),
+    })?;
     from_json_str(&text, file)
 }
 
@@ -150,12 +138,20 @@ pub fn write_path(sc: &Scenario, path: &Path) -> Result<(), ScenarioError> {
         source,
     };
     if path.extension().is_some_and(|e| e == "gz") {
-        let f = std::fs::File::create(path).map_err(io)?;
-        let mut enc = flate2::write::GzEncoder::new(f, flate2::Compression::best());
-        enc.write_all(text.as_bytes()).map_err(io)?;
-        enc.finish().map_err(io)?;
+        crate::io::write_atomic_with(
+            path,
+            |tmp| {
+                let f = std::fs::File::create(tmp)?;
+                let mut enc = flate2::write::GzEncoder::new(f, flate2::Compression::best());
+                enc.write_all(text.as_bytes())?;
+                enc.finish()?;
+                Ok(())
+            },
+            |e| e,
+        )
+        .map_err(io)?;
     } else {
-        std::fs::write(path, text).map_err(io)?;
+        crate::io::write_atomic(path, text).map_err(io)?;
     }
     Ok(())
 }

@@ -11,6 +11,10 @@ use crate::report::run_plots::LEAD;
 
 /// Draw the scenario figure (1400 × 1000 px PNG) to `path`.
 pub fn plot(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
+    crate::report::atomic_figure(path, |p| plot_to(sc, p))
+}
+
+fn plot_to(sc: &Scenario, path: &Path) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
     let root = BitMapBackend::new(path, (1400, 1000)).into_drawing_area();

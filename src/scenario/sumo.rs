@@ -124,10 +124,15 @@ fn open(path: &Path) -> Result<Box<dyn BufRead>, ScenarioError> {
         source,
     })?;
     let mut r = BufReader::with_capacity(1 << 16, f);
-    let gz = r
-        .fill_buf()
-        .map_err(|source| ScenarioError::Io { file, source })?
-        .starts_with(&[0x1f, 0x8b]);
+    let head = r.fill_buf().map_err(|source| ScenarioError::Io {
+        file: file.clone(),
+        source,
+    })?;
+    let gz = head.starts_with(&[0x1f, 0x8b]);
+    // A UTF-8 byte-order mark is skipped.
+    if head.starts_with(&[0xef, 0xbb, 0xbf]) {
+        r.consume(3);
+    }
     Ok(if gz {
         Box::new(BufReader::with_capacity(
             1 << 16,

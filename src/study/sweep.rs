@@ -136,7 +136,7 @@ impl Grid {
     /// Read a grid from a TOML file (fields as in [`Grid`]; see
     /// `docs/UNCERTAINTY.md`).
     pub fn from_file(path: &Path) -> Result<Self, SweepError> {
-        let text = std::fs::read_to_string(path).map_err(io_err(path))?;
+        let text = crate::io::read_text(path).map_err(io_err(path))?;
         let g: Self = toml::from_str(&text).map_err(|e| SweepError::GridFile {
             path: path.to_path_buf(),
             message: e.to_string(),
@@ -628,14 +628,18 @@ impl Table {
 
     /// Write as CSV (header row, floats in shortest round-trip form).
     pub fn write_csv(&self, path: &Path) -> Result<(), SweepError> {
-        let mut w = csv::Writer::from_path(path).map_err(|e| csv_err(path, e))?;
+        let mut w = csv::Writer::from_writer(Vec::new());
         w.write_record(&self.columns)
             .map_err(|e| csv_err(path, e))?;
         for r in &self.rows {
             w.write_record(r.iter().map(Cell::to_text))
                 .map_err(|e| csv_err(path, e))?;
         }
-        w.flush().map_err(io_err(path))
+        let bytes = w.into_inner().map_err(|e| SweepError::Table {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        crate::io::write_atomic(path, bytes).map_err(io_err(path))
     }
 
     /// Read a CSV written by [`Table::write_csv`] with the given column
@@ -649,7 +653,8 @@ impl Table {
             path: path.to_path_buf(),
             message,
         };
-        let mut r = csv::Reader::from_path(path).map_err(|e| csv_err(path, e))?;
+        let text = crate::io::read_text(path).map_err(io_err(path))?;
+        let mut r = csv::Reader::from_reader(text.as_bytes());
         let headers: Vec<String> = r
             .headers()
             .map_err(|e| csv_err(path, e))?
@@ -745,12 +750,18 @@ impl Table {
             })
             .collect();
         let batch = RecordBatch::try_new(schema.clone(), arrays).map_err(|e| perr(&e))?;
-        let file = std::fs::File::create(path).map_err(io_err(path))?;
-        let mut w =
-            parquet::arrow::ArrowWriter::try_new(file, schema, None).map_err(|e| perr(&e))?;
-        w.write(&batch).map_err(|e| perr(&e))?;
-        w.close().map_err(|e| perr(&e))?;
-        Ok(())
+        crate::io::write_atomic_with(
+            path,
+            |tmp| {
+                let file = std::fs::File::create(tmp).map_err(io_err(path))?;
+                let mut w = parquet::arrow::ArrowWriter::try_new(file, schema, None)
+                    .map_err(|e| perr(&e))?;
+                w.write(&batch).map_err(|e| perr(&e))?;
+                w.close().map_err(|e| perr(&e))?;
+                Ok(())
+            },
+            io_err(path),
+        )
     }
 }
 
@@ -804,13 +815,13 @@ pub fn write_dir(dir: &Path, table: &Table, manifest: &Manifest) -> Result<(), S
         path: p.clone(),
         message: e.to_string(),
     })?;
-    std::fs::write(&p, text).map_err(io_err(&p))
+    crate::io::write_atomic(&p, text).map_err(io_err(&p))
 }
 
 /// Read the manifest and table of a sweep output directory.
 pub fn read_dir(dir: &Path) -> Result<(Manifest, Table), SweepError> {
     let p = dir.join(MANIFEST_NAME);
-    let text = std::fs::read_to_string(&p).map_err(io_err(&p))?;
+    let text = crate::io::read_text(&p).map_err(io_err(&p))?;
     let m: Manifest = serde_json::from_str(&text).map_err(|e| SweepError::Table {
         path: p.clone(),
         message: e.to_string(),
