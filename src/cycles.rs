@@ -106,10 +106,13 @@ impl SpeedTrace {
             return Err(bad(
                 0,
                 "header",
-                format!("columns {:?}, expected `time_s` and `speed_mps`", headers),
+                format!(
+                    "columns `{}`, expected `time_s` and `speed_mps`",
+                    headers.iter().collect::<Vec<_>>().join(",")
+                ),
             ));
         };
-        let (mut time_s, mut speed_mps) = (Vec::new(), Vec::new());
+        let (mut time_s, mut speed_mps, mut lines) = (Vec::new(), Vec::new(), Vec::new());
         for rec in rdr.records() {
             let rec = rec.map_err(|e| {
                 bad(
@@ -145,6 +148,7 @@ impl SpeedTrace {
             }
             time_s.push(t);
             speed_mps.push(v);
+            lines.push(line);
         }
         if time_s.len() < 2 {
             return Err(bad(0, "time_s", "fewer than 2 samples".into()));
@@ -153,9 +157,14 @@ impl SpeedTrace {
         for (i, w) in time_s.windows(2).enumerate() {
             if ((w[1] - w[0]) - dt).abs() > 1e-6 * dt.max(1.0) {
                 return Err(bad(
-                    0,
+                    lines[i + 1],
                     "time_s",
-                    format!("sample {} breaks the constant step {dt} s", i + 1),
+                    format!(
+                        "{} after {}: a step of {} s breaks the constant step {dt} s of the first two samples",
+                        w[1],
+                        w[0],
+                        w[1] - w[0]
+                    ),
                 ));
             }
         }

@@ -8,8 +8,8 @@ use ecodrive::config::VehicleConfig;
 use ecodrive::models::Plant;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::study::sweep::{
-    markdown, merge, read_dir, run_specs, write_dir, Grid, Manifest, Shard, SweepOptions, Table,
-    MANIFEST_FORMAT,
+    markdown, merge_dirs, read_dir, run_specs, write_dir, Grid, Manifest, Shard, SweepOptions,
+    Table, MANIFEST_FORMAT,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::BTreeMap;
@@ -248,12 +248,13 @@ fn run_merge(args: MergeArgs) -> anyhow::Result<ExitCode> {
     }
     let mut parts = Vec::new();
     for d in &args.dirs {
-        parts.push(read_dir(d).with_context(|| format!("reading shard {}", d.display()))?);
+        let (m, t) = read_dir(d).with_context(|| format!("reading shard {}", d.display()))?;
+        parts.push((d.clone(), m, t));
     }
     if parts.is_empty() {
         bail!("no shard directory given");
     }
-    let (m, t) = merge(&parts)?;
+    let (m, t) = merge_dirs(&parts)?;
     let out = ecodrive::io::OutputDir::prepare(&args.out, args.force)?;
     write_dir(&args.out, &t, &m).with_context(|| format!("writing {}", args.out.display()))?;
     let md = markdown(

@@ -662,7 +662,17 @@ impl Table {
             .map(str::to_string)
             .collect();
         if headers != columns {
-            return Err(bad("header row differs from the manifest's columns".into()));
+            let i = (0..headers.len().max(columns.len()))
+                .find(|&i| headers.get(i) != columns.get(i))
+                .unwrap_or(0);
+            return Err(bad(format!(
+                "line 1: column {} is `{}`, the manifest says `{}` ({} columns here, {} in the manifest)",
+                i + 1,
+                headers.get(i).map_or("(none)", String::as_str),
+                columns.get(i).map_or("(none)", String::as_str),
+                headers.len(),
+                columns.len()
+            )));
         }
         let mut t = Self {
             columns: columns.to_vec(),
@@ -675,14 +685,26 @@ impl Table {
             for (j, (v, ty)) in rec.iter().zip(types).enumerate() {
                 row.push(Cell::parse(*ty, v).ok_or_else(|| {
                     bad(format!(
-                        "row {}, column `{}`: `{v}` is not a {ty:?}",
-                        i + 1,
-                        columns[j]
+                        "line {}, column `{}`: `{v}` is not a {}",
+                        i + 2,
+                        columns[j],
+                        match ty {
+                            ColumnType::U64 => "non-negative integer",
+                            ColumnType::I64 => "integer",
+                            ColumnType::F64 => "number",
+                            ColumnType::Bool => "boolean (true/false)",
+                            ColumnType::Str => "text",
+                        }
                     ))
                 })?);
             }
             if row.len() != columns.len() {
-                return Err(bad(format!("row {}: {} fields", i + 1, row.len())));
+                return Err(bad(format!(
+                    "line {}: {} fields, expected {}",
+                    i + 2,
+                    row.len(),
+                    columns.len()
+                )));
             }
             t.rows.push(row);
         }
@@ -834,6 +856,68 @@ pub fn read_dir(dir: &Path) -> Result<(Manifest, Table), SweepError> {
     }
     let t = Table::read_csv(&dir.join(CSV_NAME), &m.columns, &m.types)?;
     Ok((m, t))
+}
+
+/// [`merge`] of shard directories: the same checks, but an error names the
+/// shard directory and, for differing columns, the column.
+pub fn merge_dirs(parts: &[(PathBuf, Manifest, Table)]) -> Result<(Manifest, Table), SweepError> {
+    if let Some((d0, m0, _)) = parts.first() {
+        for (d, m, _) in &parts[1..] {
+            let name = |d: &Path, m: &Manifest| {
+                format!(
+                    "{} (shard {}/{})",
+                    d.display(),
+                    m.shard.index,
+                    m.shard.count
+                )
+            };
+            if m.grid != m0.grid {
+                return Err(SweepError::Merge(format!(
+                    "{} is of a different grid than {}",
+                    name(d, m),
+                    name(d0, m0)
+                )));
+            }
+            if m.columns != m0.columns || m.types != m0.types {
+                let i = (0..m.columns.len().max(m0.columns.len()))
+                    .find(|&i| {
+                        m.columns.get(i) != m0.columns.get(i) || m.types.get(i) != m0.types.get(i)
+                    })
+                    .unwrap_or(0);
+                return Err(SweepError::Merge(format!(
+                    "{} has column {} `{}` ({:?}) where {} has `{}` ({:?})",
+                    name(d, m),
+                    i + 1,
+                    m.columns.get(i).map_or("(none)", String::as_str),
+                    m.types.get(i),
+                    name(d0, m0),
+                    m0.columns.get(i).map_or("(none)", String::as_str),
+                    m0.types.get(i),
+                )));
+            }
+            if m.deterministic != m0.deterministic {
+                return Err(SweepError::Merge(format!(
+                    "{} differs from {} in `deterministic` (one was run with --timed)",
+                    name(d, m),
+                    name(d0, m0)
+                )));
+            }
+        }
+    }
+    let plain: Vec<(Manifest, Table)> = parts
+        .iter()
+        .map(|(_, m, t)| (m.clone(), t.clone()))
+        .collect();
+    merge(&plain).map_err(|e| match e {
+        SweepError::Merge(msg) => {
+            let dirs: Vec<String> = parts
+                .iter()
+                .map(|(d, _, _)| d.display().to_string())
+                .collect();
+            SweepError::Merge(format!("{msg} (shards {})", dirs.join(", ")))
+        }
+        other => other,
+    })
 }
 
 /// Merge shard tables of one grid into the table of the whole grid,
