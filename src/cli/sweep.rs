@@ -8,8 +8,8 @@ use ecodrive::config::VehicleConfig;
 use ecodrive::models::Plant;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::study::sweep::{
-    markdown, merge_dirs, read_dir, run_specs, write_dir, Grid, Manifest, Shard, SweepOptions,
-    Table, MANIFEST_FORMAT,
+    markdown, merge_dirs, read_dir, run_specs, write_dir, Grid, Journal, Manifest, Shard,
+    SweepOptions, Table, JOURNAL_NAME, MANIFEST_FORMAT,
 };
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::BTreeMap;
@@ -146,7 +146,7 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
         Some(s) => Shard::parse(s)?,
         None => Shard::ALL,
     };
-    let out = ecodrive::io::OutputDir::prepare(&args.out, args.force)?;
+    let out = ecodrive::io::OutputDir::prepare_keeping(&args.out, args.force, &[JOURNAL_NAME])?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()
@@ -162,7 +162,33 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
             ecodrive::scenario::load(name).with_context(|| format!("loading scenario `{name}`"))?;
         scenarios.insert(name.clone(), Arc::new(sc));
     }
-    let specs = grid.shard_checked(shard)?;
+    let all_specs = grid.shard_checked(shard)?;
+    // Runs finished by an earlier, interrupted invocation of the same sweep.
+    let key = serde_json::to_string(&(
+        &grid,
+        shard,
+        !args.timed,
+        args.planned_split,
+        cfg.to_toml(),
+        env!("CARGO_PKG_VERSION"),
+    ))?;
+    let (journal, done) = Journal::open(&args.out, &key)?;
+    let done_ix: std::collections::BTreeSet<usize> = done.iter().map(|r| r.0).collect();
+    let specs: Vec<_> = all_specs
+        .iter()
+        .filter(|s| !done_ix.contains(&s.index))
+        .cloned()
+        .collect();
+    if !done_ix.is_empty() {
+        eprintln!(
+            "resuming: {} of {} runs already finished in {} ({JOURNAL_NAME}); running the other {}",
+            done_ix.len(),
+            all_specs.len(),
+            args.out.display(),
+            specs.len()
+        );
+    }
+    let journal_err = std::sync::Mutex::new(None);
     let bar = if args.quiet {
         ProgressBar::hidden()
     } else {
@@ -188,11 +214,20 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
                 r.summary.r_soc_pct
             ));
             bar.inc(1);
+            if let Err(e) = journal.record(r) {
+                journal_err
+                    .lock()
+                    .unwrap_or_else(|e| e.into_inner())
+                    .get_or_insert(e);
+            }
         })
     });
     bar.finish_and_clear();
+    if let Some(e) = journal_err.into_inner().unwrap_or_else(|e| e.into_inner()) {
+        return Err(e).context("recording finished runs");
+    }
     let wall = t0.elapsed().as_secs_f64();
-    let table = Table::from_runs(&runs);
+    let table = Table::from_journal_and_runs(done, &runs)?;
     let manifest = Manifest {
         format: MANIFEST_FORMAT.into(),
         grid,
@@ -200,19 +235,20 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
         deterministic: opts.deterministic,
         columns: table.columns.clone(),
         types: table.types.clone(),
-        run_indices: specs.iter().map(|s| s.index).collect(),
+        run_indices: all_specs.iter().map(|s| s.index).collect(),
         wall_s: wall,
         threads: pool.current_num_threads(),
     };
     write_dir(&args.out, &table, &manifest)
         .with_context(|| format!("writing {}", args.out.display()))?;
+    journal.remove()?;
     let md = markdown(
         &table,
         &format!(
             "ecodrive sweep, shard {}/{} ({} runs, {wall:.1} s on {} threads)",
             shard.index,
             shard.count,
-            runs.len(),
+            table.rows.len(),
             manifest.threads
         ),
     );
