@@ -9,8 +9,11 @@
 use ecodrive::study::sweep::{Grid, Manifest, Shard};
 use std::path::{Path, PathBuf};
 
+/// An entry point: arbitrary bytes in, nothing out.
+pub type Entry = fn(&[u8]);
+
 /// The parsers under fuzzing, by corpus directory name.
-pub const TARGETS: &[(&str, fn(&[u8]))] = &[
+pub const TARGETS: &[(&str, Entry)] = &[
     ("vehicle_toml", vehicle_toml),
     ("motor_map", motor_map),
     ("scenario", scenario),

@@ -63,7 +63,7 @@ pub enum ConfigError {
         map: String,
         /// Why the map was refused.
         #[source]
-        source: crate::maps::MapError,
+        source: Box<crate::maps::MapError>,
     },
 }
 

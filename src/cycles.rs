@@ -204,7 +204,7 @@ impl SpeedTrace {
             )));
         }
         let samples = self.duration_s() / dt_s + 1.0;
-        if !(samples <= MAX_TRACE_SAMPLES as f64) {
+        if samples.is_nan() || samples > MAX_TRACE_SAMPLES as f64 {
             return Err(bad(format!(
                 "a duration of {} s at a step of {dt_s} s: {}",
                 self.duration_s(),

@@ -182,7 +182,8 @@ fn implausible_map_values_are_refused() {
     let d = tmp();
     let text = std::fs::read_to_string(repo("data/motors/MC_PM49.json")).unwrap();
     let base: serde_json::Value = serde_json::from_str(&text).unwrap();
-    let cases: [(&str, fn(&mut serde_json::Value), &str); 4] = [
+    type Edit = fn(&mut serde_json::Value);
+    let cases: [(&str, Edit, &str); 4] = [
         (
             "eff.json",
             |v| v["efficiency"][3][3] = serde_json::json!(1e-300),

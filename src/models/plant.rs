@@ -185,7 +185,7 @@ impl Plant {
                 path: preset.clone(),
                 field: format!("motors.{which}.map"),
                 map: spec.map.clone(),
-                source,
+                source: Box::new(source),
             };
             let m = crate::maps::MotorMap::load(&name, spec.torque_scale, spec.speed_scale)
                 .map_err(err)?;

@@ -621,7 +621,7 @@ impl Scenario {
         let dt = 0.1;
         let t0 = time_s[0];
         let samples = (time_s[time_s.len() - 1] - t0) / dt + 1.0;
-        if !(samples <= crate::limits::MAX_TRACE_SAMPLES as f64) {
+        if samples.is_nan() || samples > crate::limits::MAX_TRACE_SAMPLES as f64 {
             return Err(ScenarioError::invalid(
                 file,
                 "speed trace",
