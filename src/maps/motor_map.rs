@@ -661,7 +661,7 @@ mod tests {
             v["efficiency"][2][3] = serde_json::json!(0.0)
         }));
         assert!(
-            e.contains("efficiency[2][3]") && e.contains("(0, 1]"),
+            e.contains("efficiency[2][3]") && e.contains("[0.01, 1]"),
             "{e}"
         );
         let e = err_of(&doc_with(|v| {
