@@ -79,6 +79,8 @@ pub mod controller;
 pub mod cosim;
 pub mod cycles;
 pub mod error;
+pub mod io;
+pub mod limits;
 pub mod maps;
 pub mod models;
 pub mod mpc;

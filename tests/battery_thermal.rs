@@ -47,6 +47,7 @@ fn udds_mps(dt: f64) -> Vec<f64> {
     ecodrive::cycles::SpeedTrace::load("udds")
         .unwrap()
         .resample(dt)
+        .unwrap()
         .speed_mps
 }
 
@@ -171,6 +172,7 @@ fn temperature_stays_physical_over_a_long_hot_trip() {
     let us06 = ecodrive::cycles::SpeedTrace::load("us06")
         .unwrap()
         .resample(dt)
+        .unwrap()
         .speed_mps;
     let mut v = Vec::new();
     for _ in 0..5 {

@@ -28,7 +28,7 @@ pub enum OcpCommand {
         #[arg(long)]
         out: Option<PathBuf>,
         /// Wall-time budget, s.
-        #[arg(long, default_value_t = 10.0)]
+        #[arg(long, default_value_t = 10.0, value_parser = super::values::positive, allow_hyphen_values = true)]
         max_time: f64,
         /// Solve without `T_f·T_r ≥ 0` (relaxed) and report how much the
         /// relaxed plan violates it.
@@ -66,8 +66,23 @@ pub enum OcpCommand {
     },
 }
 
+/// Exit code of `ecodrive ocp solve` for a solver status: 0 optimal or
+/// acceptable, 3 infeasible, 4 iteration limit, 5 time limit, 6 numerical
+/// failure (1 and 2 keep their meaning for every command: checks failed,
+/// usage or input error). The solution document is written in every case.
+pub fn solve_exit_code(status: ecodrive::solver::Status) -> u8 {
+    use ecodrive::solver::Status;
+    match status {
+        Status::Optimal | Status::Acceptable => 0,
+        Status::Infeasible => 3,
+        Status::MaxIterations => 4,
+        Status::MaxTime => 5,
+        Status::NumericalFailure => 6,
+    }
+}
+
 /// Run `ecodrive ocp`.
-pub fn run(args: OcpArgs) -> anyhow::Result<()> {
+pub fn run(args: OcpArgs) -> anyhow::Result<std::process::ExitCode> {
     match args.command {
         OcpCommand::Solve {
             instance,
@@ -76,7 +91,10 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
             relaxed,
             trace,
         } => {
-            let text = std::fs::read_to_string(&instance)
+            if let Some(p) = &out {
+                ecodrive::io::check_output_file(p)?;
+            }
+            let text = ecodrive::io::read_text(&instance)
                 .with_context(|| format!("reading {}", instance.display()))?;
             let mut inst = OcpInstance::from_json(&text)
                 .with_context(|| format!("in {}", instance.display()))?;
@@ -95,9 +113,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
             }
             let doc = serde_json::to_string(&res.to_solution())?;
             match out {
-                Some(p) => {
-                    std::fs::write(&p, doc).with_context(|| format!("writing {}", p.display()))?
-                }
+                Some(p) => super::run::write_file(&p, doc)?,
                 None => println!("{doc}"),
             }
             if relaxed {
@@ -125,7 +141,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                 res.solve_time_s * 1e3,
                 res.max_violation
             );
-            Ok(())
+            Ok(std::process::ExitCode::from(solve_exit_code(res.status)))
         }
         OcpCommand::Bench {
             template,
@@ -135,7 +151,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
             cold,
             mpc,
         } => {
-            let text = std::fs::read_to_string(&template)
+            let text = ecodrive::io::read_text(&template)
                 .with_context(|| format!("reading {}", template.display()))?;
             let inst = OcpInstance::from_json(&text)
                 .with_context(|| format!("in {}", template.display()))?;
@@ -149,7 +165,8 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
             };
             let modes: &[bool] = if cold { &[true, false] } else { &[true] };
             for &warm in modes {
-                let st = run_sequence(&inst, n, updates, shift, warm, &opts);
+                let st = run_sequence(&inst, n, updates, shift, warm, &opts)
+                    .with_context(|| format!("ocp bench {}", template.display()))?;
                 let (med, p95, max) = summary(&st.times);
                 let its: Vec<f64> = st.iterations.iter().map(|&i| i as f64).collect();
                 let (imed, _, imax) = summary(&its);
@@ -168,7 +185,7 @@ pub fn run(args: OcpArgs) -> anyhow::Result<()> {
                     st.worst_violation
                 );
             }
-            Ok(())
+            Ok(std::process::ExitCode::SUCCESS)
         }
     }
 }

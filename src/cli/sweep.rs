@@ -7,8 +7,8 @@ use anyhow::{bail, Context};
 use ecodrive::config::VehicleConfig;
 use ecodrive::mpc::noise::NoiseConfig;
 use ecodrive::study::sweep::{
-    markdown, merge, read_dir, run_specs, write_dir, Grid, Manifest, Shard, SweepOptions, Table,
-    MANIFEST_FORMAT,
+    markdown, merge_dirs, read_dir, run_specs, write_dir, Grid, Journal, Manifest, Shard,
+    SweepOptions, Table, JOURNAL_NAME, MANIFEST_FORMAT,
 };
 use ecodrive::Car;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -40,7 +40,8 @@ pub struct SweepArgs {
         long,
         value_delimiter = ',',
         default_value = "0",
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        value_parser = super::values::non_negative
     )]
     pub sigma: Vec<f64>,
     /// Acceleration noise μ values, m/s², comma separated.
@@ -48,11 +49,12 @@ pub struct SweepArgs {
         long,
         value_delimiter = ',',
         default_value = "0",
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        value_parser = super::values::any_finite
     )]
     pub mu: Vec<f64>,
     /// Phase-shift windows P_s, s, comma separated.
-    #[arg(long, value_delimiter = ',', default_value = "0")]
+    #[arg(long, value_delimiter = ',', default_value = "0", allow_hyphen_values = true, value_parser = super::values::non_negative)]
     pub phase: Vec<f64>,
     /// Ambient temperatures, °C, comma separated (a grid dimension; default:
     /// the preset's `environment.ambient_temperature_c` only).
@@ -77,11 +79,15 @@ pub struct SweepArgs {
     #[arg(long)]
     pub planned_split: bool,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::threads)]
     pub threads: Option<usize>,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Write into a non-empty output directory that ecodrive did not make
+    /// (its files are left alone; ours are written beside them).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// Sweep subcommands.
@@ -97,9 +103,14 @@ pub struct MergeArgs {
     /// Shard output directories (each with sweep.json and sweep.csv).
     #[arg(required = true)]
     pub dirs: Vec<PathBuf>,
-    /// Output directory of the merged table.
+    /// Output directory of the merged table (not one of the shard
+    /// directories).
     #[arg(long, default_value = "out/sweep")]
     pub out: PathBuf,
+    /// Write into a non-empty output directory that ecodrive did not make
+    /// (its files are left alone; ours are written beside them).
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// The grid from the file or the flags (σ × μ × P_s product).
@@ -142,6 +153,7 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
         Some(s) => Shard::parse(s)?,
         None => Shard::ALL,
     };
+    let out = ecodrive::io::OutputDir::prepare_keeping(&args.out, args.force, &[JOURNAL_NAME])?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads.unwrap_or(0))
         .build()
@@ -154,7 +166,33 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
             ecodrive::scenario::load(name).with_context(|| format!("loading scenario `{name}`"))?;
         scenarios.insert(name.clone(), Arc::new(sc));
     }
-    let specs = grid.shard(shard);
+    let all_specs = grid.shard_checked(shard)?;
+    // Runs finished by an earlier, interrupted invocation of the same sweep.
+    let key = serde_json::to_string(&(
+        &grid,
+        shard,
+        !args.timed,
+        args.planned_split,
+        cfg.to_toml(),
+        env!("CARGO_PKG_VERSION"),
+    ))?;
+    let (journal, done) = Journal::open(&args.out, &key)?;
+    let done_ix: std::collections::BTreeSet<usize> = done.iter().map(|r| r.0).collect();
+    let specs: Vec<_> = all_specs
+        .iter()
+        .filter(|s| !done_ix.contains(&s.index))
+        .cloned()
+        .collect();
+    if !done_ix.is_empty() {
+        eprintln!(
+            "resuming: {} of {} runs already finished in {} ({JOURNAL_NAME}); running the other {}",
+            done_ix.len(),
+            all_specs.len(),
+            args.out.display(),
+            specs.len()
+        );
+    }
+    let journal_err = std::sync::Mutex::new(None);
     let bar = if args.quiet {
         ProgressBar::hidden()
     } else {
@@ -180,11 +218,20 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
                 r.summary.r_soc_pct
             ));
             bar.inc(1);
+            if let Err(e) = journal.record(r) {
+                journal_err
+                    .lock()
+                    .unwrap_or_else(|e| e.into_inner())
+                    .get_or_insert(e);
+            }
         })
     });
     bar.finish_and_clear();
+    if let Some(e) = journal_err.into_inner().unwrap_or_else(|e| e.into_inner()) {
+        return Err(e).context("recording finished runs");
+    }
     let wall = t0.elapsed().as_secs_f64();
-    let table = Table::from_runs(&runs);
+    let table = Table::from_journal_and_runs(done, &runs)?;
     let manifest = Manifest {
         format: MANIFEST_FORMAT.into(),
         grid,
@@ -192,24 +239,25 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
         deterministic: opts.deterministic,
         columns: table.columns.clone(),
         types: table.types.clone(),
-        run_indices: specs.iter().map(|s| s.index).collect(),
+        run_indices: all_specs.iter().map(|s| s.index).collect(),
         wall_s: wall,
         threads: pool.current_num_threads(),
     };
     write_dir(&args.out, &table, &manifest)
         .with_context(|| format!("writing {}", args.out.display()))?;
+    journal.remove()?;
     let md = markdown(
         &table,
         &format!(
             "ecodrive sweep, shard {}/{} ({} runs, {wall:.1} s on {} threads)",
             shard.index,
             shard.count,
-            runs.len(),
+            table.rows.len(),
             manifest.threads
         ),
     );
-    let rp = args.out.join("report.md");
-    std::fs::write(&rp, &md).with_context(|| format!("writing {}", rp.display()))?;
+    super::run::write_file(&args.out.join("report.md"), &md)?;
+    out.finish()?;
     print!("{md}");
     println!(
         "{} runs in {wall:.1} s ({:.1} runs/min); tables in {}",
@@ -226,21 +274,35 @@ pub fn run(cfg: &VehicleConfig, args: SweepArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn run_merge(args: MergeArgs) -> anyhow::Result<ExitCode> {
+    // The merged table must not replace one of its inputs.
+    if let Ok(out) = args.out.canonicalize() {
+        for d in &args.dirs {
+            if d.canonicalize().is_ok_and(|d| d == out) {
+                bail!(
+                    "--out {} is the shard directory {}: merging into it would overwrite that shard; choose another --out",
+                    args.out.display(),
+                    d.display()
+                );
+            }
+        }
+    }
     let mut parts = Vec::new();
     for d in &args.dirs {
-        parts.push(read_dir(d).with_context(|| format!("reading shard {}", d.display()))?);
+        let (m, t) = read_dir(d).with_context(|| format!("reading shard {}", d.display()))?;
+        parts.push((d.clone(), m, t));
     }
     if parts.is_empty() {
         bail!("no shard directory given");
     }
-    let (m, t) = merge(&parts)?;
+    let (m, t) = merge_dirs(&parts)?;
+    let out = ecodrive::io::OutputDir::prepare(&args.out, args.force)?;
     write_dir(&args.out, &t, &m).with_context(|| format!("writing {}", args.out.display()))?;
     let md = markdown(
         &t,
         &format!("ecodrive sweep, {} shards merged", parts.len()),
     );
-    let rp = args.out.join("report.md");
-    std::fs::write(&rp, &md).with_context(|| format!("writing {}", rp.display()))?;
+    super::run::write_file(&args.out.join("report.md"), &md)?;
+    out.finish()?;
     print!("{md}");
     println!(
         "merged {} shards, {} runs, into {}",

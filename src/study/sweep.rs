@@ -143,7 +143,7 @@ impl Grid {
     /// Read a grid from a TOML file (fields as in [`Grid`]; see
     /// `docs/UNCERTAINTY.md`).
     pub fn from_file(path: &Path) -> Result<Self, SweepError> {
-        let text = std::fs::read_to_string(path).map_err(io_err(path))?;
+        let text = crate::io::read_text(path).map_err(io_err(path))?;
         let g: Self = toml::from_str(&text).map_err(|e| SweepError::GridFile {
             path: path.to_path_buf(),
             message: e.to_string(),
@@ -169,6 +169,12 @@ impl Grid {
         }
         if self.seeds == 0 {
             return bad("seeds", "must be ≥ 1");
+        }
+        if self.checked_len().is_none() {
+            return bad(
+                "seeds",
+                "scenarios × noise configurations × seeds does not fit in a 64-bit run index",
+            );
         }
         for (index, n) in self.noise.iter().enumerate() {
             n.validate()
@@ -227,16 +233,30 @@ impl Grid {
     }
 
     /// Total number of runs (the ideal configuration runs once per
-    /// scenario: it draws nothing, so every seed would repeat it).
+    /// scenario: it draws nothing, so every seed would repeat it), or
+    /// `None` when it does not fit in a `usize`.
+    pub fn checked_len(&self) -> Option<usize> {
+        self.scenarios
+            .len()
+            .checked_mul(self.ambient_temperature_c.len().max(1))?
+            .checked_mul(self.block_len()?)
+    }
+
+    /// Total number of runs ([`Grid::checked_len`], saturating).
     pub fn len(&self) -> usize {
+        self.checked_len().unwrap_or(usize::MAX)
+    }
+
+    /// Runs per scenario and ambient temperature.
+    fn block_len(&self) -> Option<usize> {
         let ideal = self
             .noise
             .iter()
             .filter(|n| **n == NoiseConfig::IDEAL)
             .count();
-        self.scenarios.len()
-            * self.ambient_temperature_c.len().max(1)
-            * ((self.noise.len() - ideal) * self.seeds + ideal)
+        (self.noise.len() - ideal)
+            .checked_mul(self.seeds)?
+            .checked_add(ideal)
     }
 
     /// Whether the grid has no run.
@@ -244,40 +264,85 @@ impl Grid {
         self.len() == 0
     }
 
-    /// All runs, numbered 0.. in scenario, ambient temperature, noise, seed
-    /// order (the ideal configuration with seed index 0 only).
-    pub fn runs(&self) -> Vec<RunSpec> {
-        let mut out = Vec::with_capacity(self.len());
-        for sc in &self.scenarios {
-            for ambient in self.ambients() {
-                for noise in &self.noise {
-                    let seeds = if *noise == NoiseConfig::IDEAL {
-                        1
-                    } else {
-                        self.seeds
-                    };
-                    for seed_index in 0..seeds {
-                        out.push(RunSpec {
-                            index: out.len(),
-                            scenario: sc.clone(),
-                            noise: *noise,
-                            seed_index,
-                            seed: run_seed(self.master_seed, sc, noise, seed_index),
-                            ambient_temperature_c: ambient,
-                        });
-                    }
-                }
-            }
+    /// Run number `index` of the grid (scenario, ambient temperature,
+    /// noise, seed order; the ideal configuration with seed index 0 only),
+    /// computed without listing the others; `None` past the end.
+    pub fn spec(&self, index: usize) -> Option<RunSpec> {
+        let block = self.block_len()?;
+        if block == 0 || index >= self.checked_len()? {
+            return None;
         }
-        out
+        let ambients = self.ambients();
+        let per_scenario = block * ambients.len();
+        let sc = &self.scenarios[index / per_scenario];
+        let ambient = ambients[(index % per_scenario) / block];
+        let mut rest = index % block;
+        for noise in &self.noise {
+            let seeds = if *noise == NoiseConfig::IDEAL {
+                1
+            } else {
+                self.seeds
+            };
+            if rest < seeds {
+                return Some(RunSpec {
+                    index,
+                    scenario: sc.clone(),
+                    noise: *noise,
+                    seed_index: rest,
+                    seed: run_seed(self.master_seed, sc, noise, rest),
+                    ambient_temperature_c: ambient,
+                });
+            }
+            rest -= seeds;
+        }
+        None
     }
 
-    /// The runs of shard `shard` (see [`Shard`]).
+    /// Number of runs in shard `shard`.
+    pub fn shard_len(&self, shard: Shard) -> usize {
+        let total = self.len();
+        let first = shard.index - 1;
+        if first >= total {
+            0
+        } else {
+            (total - 1 - first) / shard.count + 1
+        }
+    }
+
+    /// All runs, numbered 0.. in scenario, noise, seed order (the ideal
+    /// configuration with seed index 0 only). Lists the whole grid: use
+    /// [`Grid::shard_checked`] for grids that may be large.
+    pub fn runs(&self) -> Vec<RunSpec> {
+        (0..self.len()).map_while(|i| self.spec(i)).collect()
+    }
+
+    /// The runs of shard `shard` (see [`Shard`]), listed without listing
+    /// the rest of the grid.
     pub fn shard(&self, shard: Shard) -> Vec<RunSpec> {
-        self.runs()
-            .into_iter()
-            .filter(|r| shard.contains(r.index))
+        (shard.index - 1..self.len())
+            .step_by(shard.count)
+            .map_while(|i| self.spec(i))
             .collect()
+    }
+
+    /// [`Grid::shard`], refused when the shard has more than
+    /// [`MAX_SHARD_RUNS`](crate::limits::MAX_SHARD_RUNS) runs.
+    pub fn shard_checked(&self, shard: Shard) -> Result<Vec<RunSpec>, SweepError> {
+        use crate::limits::{exceeded, MAX_SHARD_RUNS};
+        let n = self.shard_len(shard);
+        if n > MAX_SHARD_RUNS {
+            return Err(SweepError::Grid {
+                field: "seeds".into(),
+                message: format!(
+                    "shard {}/{} of a grid of {} runs: {}; split the grid into more shards (--shard I/N) or use fewer seeds",
+                    shard.index,
+                    shard.count,
+                    self.len(),
+                    exceeded("runs in the shard", n, MAX_SHARD_RUNS, "MAX_SHARD_RUNS")
+                ),
+            });
+        }
+        Ok(self.shard(shard))
     }
 }
 
@@ -633,14 +698,18 @@ impl Table {
 
     /// Write as CSV (header row, floats in shortest round-trip form).
     pub fn write_csv(&self, path: &Path) -> Result<(), SweepError> {
-        let mut w = csv::Writer::from_path(path).map_err(|e| csv_err(path, e))?;
+        let mut w = csv::Writer::from_writer(Vec::new());
         w.write_record(&self.columns)
             .map_err(|e| csv_err(path, e))?;
         for r in &self.rows {
             w.write_record(r.iter().map(Cell::to_text))
                 .map_err(|e| csv_err(path, e))?;
         }
-        w.flush().map_err(io_err(path))
+        let bytes = w.into_inner().map_err(|e| SweepError::Table {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        crate::io::write_atomic(path, bytes).map_err(io_err(path))
     }
 
     /// Read a CSV written by [`Table::write_csv`] with the given column
@@ -654,7 +723,8 @@ impl Table {
             path: path.to_path_buf(),
             message,
         };
-        let mut r = csv::Reader::from_path(path).map_err(|e| csv_err(path, e))?;
+        let text = crate::io::read_text(path).map_err(io_err(path))?;
+        let mut r = csv::Reader::from_reader(text.as_bytes());
         let headers: Vec<String> = r
             .headers()
             .map_err(|e| csv_err(path, e))?
@@ -662,7 +732,17 @@ impl Table {
             .map(str::to_string)
             .collect();
         if headers != columns {
-            return Err(bad("header row differs from the manifest's columns".into()));
+            let i = (0..headers.len().max(columns.len()))
+                .find(|&i| headers.get(i) != columns.get(i))
+                .unwrap_or(0);
+            return Err(bad(format!(
+                "line 1: column {} is `{}`, the manifest says `{}` ({} columns here, {} in the manifest)",
+                i + 1,
+                headers.get(i).map_or("(none)", String::as_str),
+                columns.get(i).map_or("(none)", String::as_str),
+                headers.len(),
+                columns.len()
+            )));
         }
         let mut t = Self {
             columns: columns.to_vec(),
@@ -675,14 +755,26 @@ impl Table {
             for (j, (v, ty)) in rec.iter().zip(types).enumerate() {
                 row.push(Cell::parse(*ty, v).ok_or_else(|| {
                     bad(format!(
-                        "row {}, column `{}`: `{v}` is not a {ty:?}",
-                        i + 1,
-                        columns[j]
+                        "line {}, column `{}`: `{v}` is not a {}",
+                        i + 2,
+                        columns[j],
+                        match ty {
+                            ColumnType::U64 => "non-negative integer",
+                            ColumnType::I64 => "integer",
+                            ColumnType::F64 => "number",
+                            ColumnType::Bool => "boolean (true/false)",
+                            ColumnType::Str => "text",
+                        }
                     ))
                 })?);
             }
             if row.len() != columns.len() {
-                return Err(bad(format!("row {}: {} fields", i + 1, row.len())));
+                return Err(bad(format!(
+                    "line {}: {} fields, expected {}",
+                    i + 2,
+                    row.len(),
+                    columns.len()
+                )));
             }
             t.rows.push(row);
         }
@@ -733,50 +825,57 @@ impl Table {
             .with_fields(fields)
             .build()
             .map_err(perr)?;
-        let file = std::fs::File::create(path).map_err(io_err(path))?;
-        let props = Arc::new(WriterProperties::builder().build());
-        let mut writer = SerializedFileWriter::new(file, Arc::new(schema), props).map_err(perr)?;
-        let mut group = writer.next_row_group().map_err(perr)?;
-        let mut j = 0;
-        while let Some(mut col) = group.next_column().map_err(perr)? {
-            let cells = self.rows.iter().map(|r| &r[j]);
-            match self.types[j] {
-                ColumnType::U64 | ColumnType::I64 => {
-                    let v: Vec<i64> = cells
-                        .map(|c| match c {
-                            // the unsigned logical type reads the bits back as u64
-                            Cell::U(v) => *v as i64,
-                            Cell::I(v) => *v,
-                            _ => 0,
-                        })
-                        .collect();
-                    col.typed::<Int64Type>().write_batch(&v, None, None)
+        crate::io::write_atomic_with(
+            path,
+            |tmp| {
+                let file = std::fs::File::create(tmp).map_err(io_err(path))?;
+                let props = Arc::new(WriterProperties::builder().build());
+                let mut writer =
+                    SerializedFileWriter::new(file, Arc::new(schema), props).map_err(perr)?;
+                let mut group = writer.next_row_group().map_err(perr)?;
+                let mut j = 0;
+                while let Some(mut col) = group.next_column().map_err(perr)? {
+                    let cells = self.rows.iter().map(|r| &r[j]);
+                    match self.types[j] {
+                        ColumnType::U64 | ColumnType::I64 => {
+                            let v: Vec<i64> = cells
+                                .map(|c| match c {
+                                    // the unsigned logical type reads the bits back as u64
+                                    Cell::U(v) => *v as i64,
+                                    Cell::I(v) => *v,
+                                    _ => 0,
+                                })
+                                .collect();
+                            col.typed::<Int64Type>().write_batch(&v, None, None)
+                        }
+                        ColumnType::F64 => {
+                            let v: Vec<f64> = cells.map(Cell::as_f64).collect();
+                            col.typed::<DoubleType>().write_batch(&v, None, None)
+                        }
+                        ColumnType::Bool => {
+                            let v: Vec<bool> = cells.map(|c| matches!(c, Cell::B(true))).collect();
+                            col.typed::<BoolType>().write_batch(&v, None, None)
+                        }
+                        ColumnType::Str => {
+                            let v: Vec<ByteArray> = cells
+                                .map(|c| match c {
+                                    Cell::S(s) => ByteArray::from(s.as_str()),
+                                    _ => ByteArray::from(""),
+                                })
+                                .collect();
+                            col.typed::<ByteArrayType>().write_batch(&v, None, None)
+                        }
+                    }
+                    .map_err(perr)?;
+                    col.close().map_err(perr)?;
+                    j += 1;
                 }
-                ColumnType::F64 => {
-                    let v: Vec<f64> = cells.map(Cell::as_f64).collect();
-                    col.typed::<DoubleType>().write_batch(&v, None, None)
-                }
-                ColumnType::Bool => {
-                    let v: Vec<bool> = cells.map(|c| matches!(c, Cell::B(true))).collect();
-                    col.typed::<BoolType>().write_batch(&v, None, None)
-                }
-                ColumnType::Str => {
-                    let v: Vec<ByteArray> = cells
-                        .map(|c| match c {
-                            Cell::S(s) => ByteArray::from(s.as_str()),
-                            _ => ByteArray::from(""),
-                        })
-                        .collect();
-                    col.typed::<ByteArrayType>().write_batch(&v, None, None)
-                }
-            }
-            .map_err(perr)?;
-            col.close().map_err(perr)?;
-            j += 1;
-        }
-        group.close().map_err(perr)?;
-        writer.close().map_err(perr)?;
-        Ok(())
+                group.close().map_err(perr)?;
+                writer.close().map_err(perr)?;
+                Ok(())
+            },
+            io_err(path),
+        )
     }
 }
 
@@ -830,13 +929,13 @@ pub fn write_dir(dir: &Path, table: &Table, manifest: &Manifest) -> Result<(), S
         path: p.clone(),
         message: e.to_string(),
     })?;
-    std::fs::write(&p, text).map_err(io_err(&p))
+    crate::io::write_atomic(&p, text).map_err(io_err(&p))
 }
 
 /// Read the manifest and table of a sweep output directory.
 pub fn read_dir(dir: &Path) -> Result<(Manifest, Table), SweepError> {
     let p = dir.join(MANIFEST_NAME);
-    let text = std::fs::read_to_string(&p).map_err(io_err(&p))?;
+    let text = crate::io::read_text(&p).map_err(io_err(&p))?;
     let m: Manifest = serde_json::from_str(&text).map_err(|e| SweepError::Table {
         path: p.clone(),
         message: e.to_string(),
@@ -849,6 +948,68 @@ pub fn read_dir(dir: &Path) -> Result<(Manifest, Table), SweepError> {
     }
     let t = Table::read_csv(&dir.join(CSV_NAME), &m.columns, &m.types)?;
     Ok((m, t))
+}
+
+/// [`merge`] of shard directories: the same checks, but an error names the
+/// shard directory and, for differing columns, the column.
+pub fn merge_dirs(parts: &[(PathBuf, Manifest, Table)]) -> Result<(Manifest, Table), SweepError> {
+    if let Some((d0, m0, _)) = parts.first() {
+        for (d, m, _) in &parts[1..] {
+            let name = |d: &Path, m: &Manifest| {
+                format!(
+                    "{} (shard {}/{})",
+                    d.display(),
+                    m.shard.index,
+                    m.shard.count
+                )
+            };
+            if m.grid != m0.grid {
+                return Err(SweepError::Merge(format!(
+                    "{} is of a different grid than {}",
+                    name(d, m),
+                    name(d0, m0)
+                )));
+            }
+            if m.columns != m0.columns || m.types != m0.types {
+                let i = (0..m.columns.len().max(m0.columns.len()))
+                    .find(|&i| {
+                        m.columns.get(i) != m0.columns.get(i) || m.types.get(i) != m0.types.get(i)
+                    })
+                    .unwrap_or(0);
+                return Err(SweepError::Merge(format!(
+                    "{} has column {} `{}` ({:?}) where {} has `{}` ({:?})",
+                    name(d, m),
+                    i + 1,
+                    m.columns.get(i).map_or("(none)", String::as_str),
+                    m.types.get(i),
+                    name(d0, m0),
+                    m0.columns.get(i).map_or("(none)", String::as_str),
+                    m0.types.get(i),
+                )));
+            }
+            if m.deterministic != m0.deterministic {
+                return Err(SweepError::Merge(format!(
+                    "{} differs from {} in `deterministic` (one was run with --timed)",
+                    name(d, m),
+                    name(d0, m0)
+                )));
+            }
+        }
+    }
+    let plain: Vec<(Manifest, Table)> = parts
+        .iter()
+        .map(|(_, m, t)| (m.clone(), t.clone()))
+        .collect();
+    merge(&plain).map_err(|e| match e {
+        SweepError::Merge(msg) => {
+            let dirs: Vec<String> = parts
+                .iter()
+                .map(|(d, _, _)| d.display().to_string())
+                .collect();
+            SweepError::Merge(format!("{msg} (shards {})", dirs.join(", ")))
+        }
+        other => other,
+    })
 }
 
 /// Merge shard tables of one grid into the table of the whole grid,
@@ -1060,6 +1221,170 @@ impl Table {
             safety_steps: self.sum(&all, "safety_steps"),
             updates_skipped_safety: self.sum(&all, "updates_skipped_safety"),
         }
+    }
+}
+
+/// File name of the journal of finished runs in a sweep output directory.
+pub const JOURNAL_NAME: &str = "sweep.journal.jsonl";
+
+/// Format tag of the journal's first line.
+pub const JOURNAL_FORMAT: &str = "ecodrive-sweep-journal/1";
+
+/// The journal of a sweep in progress: one JSON line per finished run,
+/// appended (and flushed) as soon as the run ends, after a header line that
+/// identifies the sweep (grid, shard, options, preset). A sweep killed at
+/// any moment and started again with the same command reads it back and
+/// runs only what is missing; a line cut by the kill is dropped (that run
+/// is redone). The journal is removed once the tables are written.
+pub struct Journal {
+    path: PathBuf,
+    file: std::sync::Mutex<std::fs::File>,
+}
+
+#[derive(Serialize, Deserialize)]
+struct JournalHeader {
+    format: String,
+    key: String,
+}
+
+#[derive(Serialize, Deserialize)]
+struct JournalRow {
+    run_index: usize,
+    cells: Vec<(String, ColumnType, String)>,
+}
+
+/// Rows of finished runs read back from a journal: `(run index, columns,
+/// types, cells)`.
+pub type JournalRows = Vec<(usize, Vec<String>, Vec<ColumnType>, Vec<Cell>)>;
+
+impl Journal {
+    /// Open the journal in `dir` for the sweep identified by `key` (any
+    /// text that changes when the results would: grid, shard, options,
+    /// preset). Returns the journal, positioned to append, and the runs it
+    /// already holds; a journal of another sweep is discarded.
+    pub fn open(dir: &Path, key: &str) -> Result<(Self, JournalRows), SweepError> {
+        use std::io::Write as _;
+        let path = dir.join(JOURNAL_NAME);
+        let mut rows: JournalRows = Vec::new();
+        let mut valid_len = 0usize;
+        if let Ok(text) = std::fs::read_to_string(&path) {
+            let mut lines = text.split_inclusive('\n');
+            let header_ok = lines.next().is_some_and(|l| {
+                l.ends_with('\n')
+                    && serde_json::from_str::<JournalHeader>(l)
+                        .is_ok_and(|h| h.format == JOURNAL_FORMAT && h.key == key)
+            });
+            if header_ok {
+                valid_len = text.split_inclusive('\n').next().map_or(0, str::len);
+                for l in lines {
+                    // A line without its newline was cut by a kill.
+                    let Some(row) = l
+                        .strip_suffix('\n')
+                        .and_then(|l| serde_json::from_str::<JournalRow>(l).ok())
+                    else {
+                        break;
+                    };
+                    let mut cells = Vec::with_capacity(row.cells.len());
+                    for (_, ty, text) in &row.cells {
+                        match Cell::parse(*ty, text) {
+                            Some(c) => cells.push(c),
+                            None => break,
+                        }
+                    }
+                    if cells.len() != row.cells.len() {
+                        break;
+                    }
+                    let (cols, types): (Vec<String>, Vec<ColumnType>) =
+                        row.cells.into_iter().map(|(c, t, _)| (c, t)).unzip();
+                    rows.push((row.run_index, cols, types, cells));
+                    valid_len += l.len();
+                }
+            }
+        }
+        let io = io_err(&path);
+        let mut file = std::fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&path)
+            .map_err(io)?;
+        if valid_len == 0 {
+            rows.clear();
+            file.set_len(0).map_err(io_err(&path))?;
+            let h = serde_json::to_string(&JournalHeader {
+                format: JOURNAL_FORMAT.into(),
+                key: key.into(),
+            })
+            .unwrap_or_default();
+            writeln!(file, "{h}").map_err(io_err(&path))?;
+        } else {
+            file.set_len(valid_len as u64).map_err(io_err(&path))?;
+        }
+        use std::io::Seek as _;
+        file.seek(std::io::SeekFrom::End(0))
+            .map_err(io_err(&path))?;
+        file.flush().map_err(io_err(&path))?;
+        Ok((
+            Self {
+                path,
+                file: std::sync::Mutex::new(file),
+            },
+            rows,
+        ))
+    }
+
+    /// Append a finished run (one line, written with a single `write`).
+    pub fn record(&self, run: &SweepRun) -> Result<(), SweepError> {
+        use std::io::Write as _;
+        let row = JournalRow {
+            run_index: run.spec.index,
+            cells: run
+                .cells()
+                .into_iter()
+                .map(|(c, cell)| (c, cell.ty(), cell.to_text()))
+                .collect(),
+        };
+        let mut line = serde_json::to_string(&row).unwrap_or_default();
+        line.push('\n');
+        let mut f = self.file.lock().unwrap_or_else(|e| e.into_inner());
+        f.write_all(line.as_bytes())
+            .and_then(|()| f.flush())
+            .map_err(io_err(&self.path))
+    }
+
+    /// Remove the journal (after the tables are written).
+    pub fn remove(self) -> Result<(), SweepError> {
+        let path = self.path.clone();
+        drop(self.file);
+        std::fs::remove_file(&path).map_err(io_err(&path))
+    }
+}
+
+impl Table {
+    /// The table of journal rows and newly finished runs, ordered by run
+    /// index. Fails when their columns differ.
+    pub fn from_journal_and_runs(old: JournalRows, runs: &[SweepRun]) -> Result<Self, SweepError> {
+        let new = Self::from_runs(runs);
+        let mut t = new.clone();
+        t.rows.clear();
+        let mut rows: Vec<(usize, Vec<Cell>)> =
+            runs.iter().map(|r| r.spec.index).zip(new.rows).collect();
+        for (i, cols, types, cells) in old {
+            if t.columns.is_empty() {
+                t.columns = cols.clone();
+                t.types = types.clone();
+            }
+            if cols != t.columns || types != t.types {
+                return Err(SweepError::Merge(format!(
+                    "the journal's run {i} has other columns than this ecodrive writes; remove {JOURNAL_NAME} and run again"
+                )));
+            }
+            rows.push((i, cells));
+        }
+        rows.sort_by_key(|(i, _)| *i);
+        rows.dedup_by_key(|(i, _)| *i);
+        t.rows = rows.into_iter().map(|(_, r)| r).collect();
+        Ok(t)
     }
 }
 
