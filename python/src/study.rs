@@ -140,7 +140,9 @@ pub fn baseline<'py>(
             ));
         };
         let car = &v.car;
-        let trace = trace.resample(car.config().simulation.plant_dt_s).py_err()?;
+        let trace = trace
+            .resample(car.config().simulation.plant_dt_s)
+            .py_err()?;
         let r = detached(py, || {
             baseline_report(
                 car.plant(),
