@@ -33,14 +33,18 @@ pyo3::create_exception!(
 /// The error and its sources joined by `: ` (anyhow's `{:#}`, as the CLI
 /// prints it).
 pub fn message(e: &(dyn StdError + 'static)) -> String {
-    let mut s = e.to_string();
+    // As the CLI prints it: a cause whose text the message before it
+    // already contains is skipped.
+    let mut parts = vec![e.to_string()];
     let mut src = e.source();
     while let Some(c) = src {
-        s.push_str(": ");
-        s.push_str(&c.to_string());
+        let text = c.to_string();
+        if !parts.last().is_some_and(|last| last.contains(&text)) {
+            parts.push(text);
+        }
         src = c.source();
     }
-    s
+    parts.join(": ")
 }
 
 /// The I/O error kind somewhere in the chain of `e`, if any.

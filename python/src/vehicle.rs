@@ -175,6 +175,7 @@ fn get_path_mut<'a>(tree: &'a mut Value, path: &[String]) -> Option<&'a mut Valu
 fn same_car(a: &VehicleConfig, b: &VehicleConfig) -> bool {
     let strip = |c: &VehicleConfig| VehicleConfig {
         base_dir: None,
+        source_path: None,
         ..c.clone()
     };
     let maps = |c: &VehicleConfig| {

@@ -35,7 +35,10 @@ class Cli:
             text=True,
             cwd=REPO,
         )
-        if check and r.returncode not in (0, 1):
+        # 0 ok, 1 checks failed, 3-6 a solve's outcome (`ocp solve`: infeasible,
+        # iteration limit, time limit, numerical failure); 2 is a usage or
+        # input error.
+        if check and r.returncode not in (0, 1, 3, 4, 5, 6):
             raise AssertionError(f"ecodrive {' '.join(map(str, args))} failed: {r.stderr}")
         return r
 

@@ -49,7 +49,7 @@ def test_unknown_names_and_files_give_the_clis_messages(cli, tmp_path):
     with pytest.raises(ValueError) as e:
         Scenario.load(bad)
     assert "lead.samples[5]" in str(e.value) and "v_mps" in str(e.value)
-    assert str(e.value) == cli.error("run", "--scenario", bad, "--no-figures", "--out", tmp_path)
+    assert str(e.value) == cli.error("run", "--scenario", bad, "--no-figures", "--out", tmp_path / "out")
 
 
 def test_file_round_trip(tmp_path):

@@ -11,7 +11,7 @@ def test_defaults_equal_the_shipped_preset(repo):
     assert v == Vehicle.from_toml(repo / "data" / "vehicles" / "default.toml")
     assert v == Vehicle.from_toml(str(repo / "data" / "vehicles" / "default.toml"))
     d = v.to_dict()
-    assert list(d) == ["schema_version", "name", "vehicle", "motors", "battery", "surrogate", "controller", "simulation"]
+    assert list(d) == ["schema_version", "name", "vehicle", "motors", "battery", "surrogate", "controller", "simulation", "environment"]
     assert d["vehicle"]["mass_kg"] == 1780.0
     assert d["motors"]["rear"] == {"map": "MC_PM49", "torque_scale": 0.6, "speed_scale": 1.0}
     assert v.mass_kg == 1780.0 and v.horizon_steps == 150 and v.dt_s == pytest.approx(0.1)
@@ -38,14 +38,16 @@ def test_replace_makes_changed_copies():
     assert r.get("controller.weights.w1") == 10.0
     assert v.replace(rear__torque_scale=0.8) == v.replace({"motors.rear.torque_scale": 0.8})
     # a section given a dict changes only the fields it names
-    b = v.replace(battery={"capacity_ah": 100.0})
+    # (the fixed-pack model, whose capacity and OCV table are preset fields)
+    rint = v.replace(battery={"model": "rint", "capacity_ah": 150.0})
+    b = rint.replace(battery={"capacity_ah": 100.0})
     assert b.get("capacity_ah") == 100.0
-    assert b.get("battery.resistance_ohm") == v.get("battery.resistance_ohm")
-    assert b.get("battery")["ocv_v"] == v.get("battery")["ocv_v"]
+    assert b.get("battery.model") == "rint"
+    assert b.get("battery")["initial_temperature_c"] == rint.get("battery")["initial_temperature_c"]
     # numpy values are accepted
     np = pytest.importorskip("numpy")
     assert v.replace(mass_kg=np.float64(1900.0)).mass_kg == 1900.0
-    assert v.replace(ocv_v=np.array(v.get("ocv_v")) + 1.0).get("ocv_v")[0] == v.get("ocv_v")[0] + 1.0
+    assert rint.replace(capacity_ah=np.float64(120.0)).get("capacity_ah") == 120.0
 
 
 def test_replace_errors_name_the_field():
@@ -54,7 +56,7 @@ def test_replace_errors_name_the_field():
         v.replace(torque_scale=0.8)
     with pytest.raises(ValueError, match=r"unknown preset field `mas_kg`; did you mean vehicle.mass_kg"):
         v.replace(mas_kg=2000)
-    with pytest.raises(ValueError, match=r"field `vehicle.mass_kg` = -1: expected a finite number > 0"):
+    with pytest.raises(ValueError, match=r"field `vehicle.mass_kg` = -1: expected a finite number in \[100, 60000\]"):
         v.replace(mass_kg=-1.0)
     with pytest.raises(ValueError, match=r"field `vehicle.mass_kg`: invalid type: string \"heavy\", expected f64"):
         v.replace(mass_kg="heavy")
