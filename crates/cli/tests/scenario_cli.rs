@@ -93,7 +93,7 @@ fn check_reports_invalid_files_with_row_and_field() {
 
 #[test]
 fn import_sumo_then_check_and_plot() {
-    let fx = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/sumo");
+    let fx = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join("tests/fixtures/sumo");
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("lead00.json.gz");
     let o = ecodrive(&[

@@ -43,7 +43,8 @@ pub fn tmp() -> tempfile::TempDir {
     tempfile::tempdir().expect("temp dir")
 }
 
-/// The repository root (for `data/…`).
+/// A path under the repository root (for `data/…`; this crate lives in
+/// `crates/cli`).
 pub fn repo(p: &str) -> String {
-    format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
+    format!("{}/../../{p}", env!("CARGO_MANIFEST_DIR"))
 }

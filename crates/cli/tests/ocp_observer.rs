@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn instance_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
         .join("data/ocp_instances")
         .join(name)
 }
