@@ -76,6 +76,7 @@ pub mod baseline;
 pub mod car;
 pub mod config;
 pub mod controller;
+#[cfg(feature = "sumo")]
 pub mod cosim;
 pub mod cycles;
 pub mod error;

@@ -116,6 +116,7 @@ fn drive_cycles_load_when_their_csv_exists() {
 }
 
 #[test]
+#[cfg(feature = "figures")]
 fn plot_writes_a_png() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("a.png");

@@ -214,7 +214,11 @@ fn results_do_not_depend_on_threads_or_shards() {
         let t = Table::from_runs(&go(2, shard));
         let d = dir.path().join(format!("shard-{i}"));
         write_dir(&d, &t, &manifest(&g, shard, &t)).unwrap();
-        check_parquet(&d.join("sweep.parquet"), &t);
+        if cfg!(feature = "parquet") {
+            check_parquet(&d.join("sweep.parquet"), &t);
+        } else {
+            assert!(!d.join("sweep.parquet").exists());
+        }
         parts.push(read_dir(&d).unwrap());
     }
     let (m, merged) = merge(&parts).unwrap();

@@ -13,6 +13,7 @@
 //! - [`plots`] — the time–space diagram and energy against penetration.
 
 pub mod metrics;
+#[cfg(feature = "figures")]
 pub mod plots;
 pub mod predict;
 pub mod run;

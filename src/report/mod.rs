@@ -1,22 +1,31 @@
-//! Figures: shared plotting helpers (fonts, colours, output paths).
+//! Rendering of results: the markdown reports and, with the `figures`
+//! feature, every figure and the shared plotting helpers (fonts, colours,
+//! output paths).
 //!
 //! Every figure of ecodrive is a PNG drawn with `plotters` on a bitmap
 //! backend. Text uses the DejaVu Sans font embedded in the binary
 //! (`data/fonts/`, Bitstream Vera licence), so figures render identically on
 //! any machine without system fonts.
 
+#[cfg(feature = "figures")]
 pub mod motor_maps;
 pub mod reproduce;
+#[cfg(feature = "figures")]
 pub mod run_plots;
+pub mod sweep;
 pub mod thermal;
 
+#[cfg(feature = "figures")]
 use std::sync::Once;
 
+#[cfg(feature = "figures")]
 static FONT: &[u8] = include_bytes!("../../data/fonts/DejaVuSans.ttf");
+#[cfg(feature = "figures")]
 static INIT: Once = Once::new();
 
 /// Register the embedded font as `sans-serif` for plotters. Idempotent; call
 /// it before drawing any text.
+#[cfg(feature = "figures")]
 pub fn init_fonts() {
     INIT.call_once(|| {
         // The embedded font is a valid TTF; registration can only fail on a
@@ -27,6 +36,7 @@ pub fn init_fonts() {
 }
 
 /// Error while drawing or writing a figure.
+#[cfg(feature = "figures")]
 #[derive(Debug, thiserror::Error)]
 #[error("cannot draw figure {path}: {message}")]
 pub struct PlotError {
@@ -36,6 +46,7 @@ pub struct PlotError {
     pub message: String,
 }
 
+#[cfg(feature = "figures")]
 impl PlotError {
     /// Wrap any displayable backend error for the figure at `path`.
     pub fn new(path: &std::path::Path, err: impl std::fmt::Display) -> Self {
@@ -49,6 +60,7 @@ impl PlotError {
 /// Draw a figure with `draw` into a temporary file beside `path`, then
 /// rename it to `path` (see [`crate::io::write_atomic_with`]): an
 /// interrupted run never leaves a half-written PNG.
+#[cfg(feature = "figures")]
 pub fn atomic_figure(
     path: &std::path::Path,
     draw: impl FnOnce(&std::path::Path) -> Result<(), PlotError>,
@@ -56,7 +68,7 @@ pub fn atomic_figure(
     crate::io::write_atomic_with(path, draw, |e| PlotError::new(path, e))
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "figures"))]
 mod tests {
     use plotters::prelude::*;
 

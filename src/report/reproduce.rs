@@ -1,10 +1,13 @@
 //! The `reproduce` report: the reference's benefit table beside ours, the
 //! distribution over the shipped set, a CSV of every run, and figures.
 
+#[cfg(feature = "figures")]
 use super::{init_fonts, PlotError};
 use crate::study::{RunOutcome, Stats, REFERENCE};
+#[cfg(feature = "figures")]
 use plotters::prelude::*;
 use std::fmt::Write as _;
+#[cfg(feature = "figures")]
 use std::path::Path;
 
 /// Markdown report text.
@@ -137,10 +140,12 @@ pub fn markdown(outcomes: &[RunOutcome], wall_s: f64, machine: &str) -> String {
 }
 
 /// Horizontal bar chart of R_SOC, same-segment saving and R_m per vehicle.
+#[cfg(feature = "figures")]
 pub fn distribution_figure(outcomes: &[RunOutcome], path: &Path) -> Result<(), PlotError> {
     crate::report::atomic_figure(path, |p| distribution_figure_to(outcomes, p))
 }
 
+#[cfg(feature = "figures")]
 fn distribution_figure_to(outcomes: &[RunOutcome], path: &Path) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
@@ -236,7 +241,8 @@ pub fn noise_markdown(
     wall_s: f64,
     threads: usize,
 ) -> String {
-    use crate::study::sweep::{reference_noise_configs, safety_markdown};
+    use crate::report::sweep::safety_markdown;
+    use crate::study::sweep::reference_noise_configs;
     let mut md = String::new();
     let _ = writeln!(md, "## Prediction uncertainty (vehicle 11084 analog)\n");
     let _ = writeln!(
@@ -287,6 +293,7 @@ pub fn noise_markdown(
 
 /// R_SOC against σ (μ = 0, no phase shift) and against P_s (no
 /// acceleration noise), plus the other configurations as labelled points.
+#[cfg(feature = "figures")]
 pub fn noise_figure(
     table: &crate::study::sweep::Table,
     ideal_r_soc_pct: Option<f64>,
@@ -295,6 +302,7 @@ pub fn noise_figure(
     crate::report::atomic_figure(path, |p| noise_figure_to(table, ideal_r_soc_pct, p))
 }
 
+#[cfg(feature = "figures")]
 fn noise_figure_to(
     table: &crate::study::sweep::Table,
     ideal_r_soc_pct: Option<f64>,
@@ -437,6 +445,7 @@ fn noise_figure_to(
 /// Predicted lead speed over one horizon under each noise type (draws of
 /// updates 0..`draws` of seed `seed`) against the truth, at the update time
 /// `t0_s` where the lead's speed varies most over the horizon.
+#[cfg(feature = "figures")]
 pub fn prediction_figure(
     sc: &crate::scenario::Scenario,
     n: usize,
@@ -448,6 +457,7 @@ pub fn prediction_figure(
     crate::report::atomic_figure(path, |p| prediction_figure_to(sc, n, dt_s, draws, seed, p))
 }
 
+#[cfg(feature = "figures")]
 fn prediction_figure_to(
     sc: &crate::scenario::Scenario,
     n: usize,

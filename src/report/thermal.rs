@@ -1,10 +1,15 @@
-//! The battery-temperature study's figure (`ecodrive thermal`).
+//! The battery-temperature study's table and figure (`ecodrive thermal`).
 
+#[cfg(feature = "figures")]
 use super::{init_fonts, PlotError};
 use crate::study::thermal::ThermalRow;
+#[cfg(feature = "figures")]
 use plotters::prelude::*;
+use std::fmt::Write as _;
+#[cfg(feature = "figures")]
 use std::path::Path;
 
+#[cfg(feature = "figures")]
 const COLOURS: [RGBColor; 8] = [
     RGBColor(200, 60, 20),
     RGBColor(20, 60, 200),
@@ -18,6 +23,7 @@ const COLOURS: [RGBColor; 8] = [
 
 /// Three panels against ambient temperature: Wh/km (ego solid, lead
 /// dashed), regenerated share of the braking energy (same), and R_SOC.
+#[cfg(feature = "figures")]
 pub fn thermal_figure(rows: &[ThermalRow], path: &Path) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
@@ -139,4 +145,26 @@ pub fn thermal_figure(rows: &[ThermalRow], path: &Path) -> Result<(), PlotError>
             .map_err(|e| err(&e))?;
     }
     root.present().map_err(|e| err(&e))
+}
+
+/// Markdown table of the rows.
+pub fn markdown(rows: &[ThermalRow]) -> String {
+    let mut md = String::new();
+    let _ = writeln!(md, "| scenario | ambient °C | R_b mΩ | charge limit kW | lead Wh/km | ego Wh/km | lead Wh/km from cells | ego Wh/km from cells | saving % | R_SOC % | regen lead % | regen ego % | ego mean braking m/s² | ΔT ego K | ΔT lead K | heat ego Wh | steps at charge limit lead / ego | violations | fallbacks |");
+    let _ = writeln!(
+        md,
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    );
+    for r in rows {
+        let _ = writeln!(
+            md,
+            "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.2} | {:.1} | {} | {:.2} | {:.2} | {:.2} | {:.1} | {} / {} | {} | {} |",
+            r.scenario, r.ambient_c, 1e3 * r.r_b_ohm, r.charge_limit_kw, r.lead_wh_per_km,
+            r.ego_wh_per_km, r.lead_chemical_wh_per_km, r.ego_chemical_wh_per_km, r.segment_saving_pct, r.r_soc_pct, r.lead_regen_pct,
+            if r.ego_regen_pct.is_finite() { format!("{:.1}", r.ego_regen_pct) } else { "— (no braking)".into() },
+            r.ego_mean_braking_mps2, r.ego_temp_rise_k, r.lead_temp_rise_k, r.ego_heat_wh,
+            r.lead_charge_limited_steps, r.ego_charge_limited_steps, r.violations, r.fallbacks
+        );
+    }
+    md
 }

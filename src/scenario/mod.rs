@@ -45,8 +45,10 @@
 pub mod audit;
 mod builtin;
 pub mod format;
+#[cfg(feature = "figures")]
 pub mod plot;
 mod road;
+#[cfg(feature = "sumo")]
 pub mod sumo;
 pub mod validate;
 

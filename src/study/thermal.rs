@@ -8,7 +8,6 @@ use crate::mpc::noise::NoiseConfig;
 use crate::scenario::Scenario;
 use serde::Serialize;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::sync::Arc;
 
 /// The study's ambient temperatures, °C.
@@ -118,26 +117,4 @@ pub fn run_thermal(
             })
         })
         .collect()
-}
-
-/// Markdown table of the rows.
-pub fn markdown(rows: &[ThermalRow]) -> String {
-    let mut md = String::new();
-    let _ = writeln!(md, "| scenario | ambient °C | R_b mΩ | charge limit kW | lead Wh/km | ego Wh/km | lead Wh/km from cells | ego Wh/km from cells | saving % | R_SOC % | regen lead % | regen ego % | ego mean braking m/s² | ΔT ego K | ΔT lead K | heat ego Wh | steps at charge limit lead / ego | violations | fallbacks |");
-    let _ = writeln!(
-        md,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-    );
-    for r in rows {
-        let _ = writeln!(
-            md,
-            "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.2} | {:.1} | {} | {:.2} | {:.2} | {:.2} | {:.1} | {} / {} | {} | {} |",
-            r.scenario, r.ambient_c, 1e3 * r.r_b_ohm, r.charge_limit_kw, r.lead_wh_per_km,
-            r.ego_wh_per_km, r.lead_chemical_wh_per_km, r.ego_chemical_wh_per_km, r.segment_saving_pct, r.r_soc_pct, r.lead_regen_pct,
-            if r.ego_regen_pct.is_finite() { format!("{:.1}", r.ego_regen_pct) } else { "— (no braking)".into() },
-            r.ego_mean_braking_mps2, r.ego_temp_rise_k, r.lead_temp_rise_k, r.ego_heat_wh,
-            r.lead_charge_limited_steps, r.ego_charge_limited_steps, r.violations, r.fallbacks
-        );
-    }
-    md
 }

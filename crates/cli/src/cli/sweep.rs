@@ -6,9 +6,10 @@ use super::run::sim_options;
 use anyhow::{bail, Context};
 use ecodrive::config::VehicleConfig;
 use ecodrive::mpc::noise::NoiseConfig;
+use ecodrive::report::sweep::markdown;
 use ecodrive::study::sweep::{
-    markdown, merge_dirs, read_dir, run_specs, write_dir, Grid, Journal, Manifest, Shard,
-    SweepOptions, Table, JOURNAL_NAME, MANIFEST_FORMAT,
+    merge_dirs, read_dir, run_specs, write_dir, Grid, Journal, Manifest, Shard, SweepOptions,
+    Table, JOURNAL_NAME, MANIFEST_FORMAT,
 };
 use ecodrive::Car;
 use indicatif::{ProgressBar, ProgressStyle};

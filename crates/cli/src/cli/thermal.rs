@@ -3,8 +3,9 @@
 use super::run::sim_options;
 use anyhow::Context;
 use ecodrive::config::VehicleConfig;
+use ecodrive::report::thermal::markdown;
 use ecodrive::study::sweep::SweepOptions;
-use ecodrive::study::thermal::{markdown, run_thermal, STUDY_TEMPERATURES_C};
+use ecodrive::study::thermal::{run_thermal, STUDY_TEMPERATURES_C};
 use ecodrive::Car;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::BTreeMap;
