@@ -68,16 +68,48 @@ impl Default for ImportOptions {
     }
 }
 
-/// A `<connection>` as read: from, fromLane, to, toLane, via, tl, linkIndex.
-type Conn = (
-    String,
-    String,
-    String,
-    String,
-    Option<String>,
-    Option<String>,
-    Option<String>,
-);
+/// A `<connection>` element as read (attribute texts, resolved against the
+/// lanes once the whole network is read).
+#[derive(Debug, Clone)]
+struct Connection {
+    /// `from`: the incoming edge.
+    from_edge: String,
+    /// `fromLane`: the lane index on the incoming edge.
+    from_lane: String,
+    /// `to`: the outgoing edge.
+    to_edge: String,
+    /// `toLane`: the lane index on the outgoing edge.
+    to_lane: String,
+    /// `via`: the internal lane the connection drives through, if any.
+    via: Option<String>,
+    /// `tl`: the controlling traffic light, if signalized.
+    tl: Option<String>,
+    /// `linkIndex`: the connection's index in the traffic light's state.
+    link_index: Option<String>,
+}
+
+impl Connection {
+    fn read(e: &BytesStart) -> Self {
+        let g = |k: &[u8]| attr(e, k).unwrap_or_default();
+        Self {
+            from_edge: g(b"from"),
+            from_lane: g(b"fromLane"),
+            to_edge: g(b"to"),
+            to_lane: g(b"toLane"),
+            via: attr(e, b"via"),
+            tl: attr(e, b"tl"),
+            link_index: attr(e, b"linkIndex"),
+        }
+    }
+
+    /// The element as error messages name it.
+    fn element(&self) -> String {
+        format!(
+            "<connection from=\"{}\" to=\"{}\" fromLane=\"{}\">",
+            self.from_edge, self.to_edge, self.from_lane
+        )
+    }
+}
 
 /// A lane of the network.
 #[derive(Debug, Clone)]
@@ -308,7 +340,7 @@ impl Network {
         let mut cur_edge: Option<usize> = None;
         let mut cur_lane: Option<usize> = None;
         let mut edge_stop: Vec<f64> = Vec::new();
-        let mut conns: Vec<Conn> = Vec::new();
+        let mut conns: Vec<Connection> = Vec::new();
         let mut n_el = 0usize;
         walk(
             path,
@@ -359,18 +391,7 @@ impl Network {
                             }
                         }
                     }
-                    b"connection" => {
-                        let g = |k: &[u8]| attr(e, k).unwrap_or_default();
-                        conns.push((
-                            g(b"from"),
-                            g(b"fromLane"),
-                            g(b"to"),
-                            g(b"toLane"),
-                            attr(e, b"via"),
-                            attr(e, b"tl"),
-                            attr(e, b"linkIndex"),
-                        ));
-                    }
+                    b"connection" => conns.push(Connection::read(e)),
                     b"junction" | b"tlLogic" | b"roundabout" | b"location" | b"type" => {
                         cur_edge = None;
                         cur_lane = None;
@@ -388,13 +409,31 @@ impl Network {
             });
         }
         net.arcs = vec![Vec::new(); net.lanes.len()];
+        net.add_connections(conns, file)?;
+        net.add_lane_changes(&edge_lanes);
+        Ok(net)
+    }
+
+    /// Add an arc per connection (numbering the traffic lights in the
+    /// order their first connection appears).
+    fn add_connections(
+        &mut self,
+        conns: Vec<Connection>,
+        file: String,
+    ) -> Result<(), ScenarioError> {
         let mut tls_ix: HashMap<String, usize> = HashMap::new();
-        for (from, fl, to, tl_, via, tl, li) in conns {
-            let el = format!("<connection from=\"{from}\" to=\"{to}\" fromLane=\"{fl}\">");
-            let src = net.lane_ix.get(&format!("{from}_{fl}")).copied();
-            let dst = match &via {
-                Some(v) => net.lane_ix.get(v).copied(),
-                None => net.lane_ix.get(&format!("{to}_{tl_}")).copied(),
+        for c in conns {
+            let el = c.element();
+            let src = self
+                .lane_ix
+                .get(&format!("{}_{}", c.from_edge, c.from_lane))
+                .copied();
+            let dst = match &c.via {
+                Some(v) => self.lane_ix.get(v).copied(),
+                None => self
+                    .lane_ix
+                    .get(&format!("{}_{}", c.to_edge, c.to_lane))
+                    .copied(),
             };
             let (Some(src), Some(dst)) = (src, dst) else {
                 return Err(ScenarioError::Inconsistent {
@@ -402,33 +441,37 @@ impl Network {
                     message: format!("{el} refers to a lane that is not in the network"),
                 });
             };
-            let tl = match (tl, li) {
+            let tl = match (c.tl, c.link_index) {
                 (Some(t), Some(li)) => {
                     let link: usize = li.parse().map_err(|_| {
                         ScenarioError::invalid(&file, &el, "linkIndex", "an index ≥ 0", li.clone())
                     })?;
                     let n = tls_ix.len();
                     let t_ix = *tls_ix.entry(t.clone()).or_insert(n);
-                    if t_ix == net.tls_ids.len() {
-                        net.tls_ids.push(t);
+                    if t_ix == self.tls_ids.len() {
+                        self.tls_ids.push(t);
                     }
                     Some((t_ix, link))
                 }
                 _ => None,
             };
-            net.arcs[src].push(Arc {
+            self.arcs[src].push(Arc {
                 to: dst,
                 lateral: false,
                 tl,
             });
         }
-        // Lane changes: between sibling lanes of an edge (SUMO also changes
-        // lanes on multi-lane internal edges).
-        for lanes in &edge_lanes {
+        Ok(())
+    }
+
+    /// Lane changes: between sibling lanes of an edge (SUMO also changes
+    /// lanes on multi-lane internal edges).
+    fn add_lane_changes(&mut self, edge_lanes: &[Vec<usize>]) {
+        for lanes in edge_lanes {
             for &a in lanes {
                 for &b in lanes {
                     if a != b {
-                        net.arcs[a].push(Arc {
+                        self.arcs[a].push(Arc {
                             to: b,
                             lateral: true,
                             tl: None,
@@ -437,7 +480,6 @@ impl Network {
                 }
             }
         }
-        Ok(net)
     }
 
     /// Number of lanes (incl. internal lanes).
@@ -687,6 +729,11 @@ fn abbreviate(lanes: &[String]) -> String {
 }
 
 /// Import vehicle `vehicle` from a SUMO run. See the module docs.
+///
+/// Steps: read the network, read and check the vehicle's trajectory,
+/// trace its route through the network (distance, speed limits, grade,
+/// signalized crossings), read the crossings' signal timelines, and
+/// assemble and validate the scenario.
 pub fn import(
     net_path: &Path,
     fcd_path: &Path,
@@ -697,198 +744,20 @@ pub fn import(
     let net = Network::read(net_path)?;
     let fcd_file = fcd_path.display().to_string();
     let fcd = read_fcd(fcd_path, vehicle)?;
-    if fcd.records.is_empty() {
-        let hint = if fcd.other_ids.is_empty() {
-            " (the file has no vehicle records)".to_string()
-        } else {
-            format!("; ids in the file include: {}", fcd.other_ids.join(", "))
-        };
-        return Err(ScenarioError::UnknownVehicle {
-            file: fcd_file,
-            vehicle: vehicle.to_string(),
-            hint,
-        });
-    }
+    let dt = check_trajectory(&fcd, &fcd_file, vehicle)?;
     let recs = &fcd.records;
-    if recs.len() < 2 {
-        return Err(ScenarioError::Inconsistent {
-            file: fcd_file,
-            message: format!("vehicle `{vehicle}` has a single FCD record; need a trajectory"),
-        });
-    }
-    let dt = recs[1].time - recs[0].time;
-    for w in recs.windows(2) {
-        let step = w[1].time - w[0].time;
-        if step.is_nan() || step <= 0.0 || (step - dt).abs() > 1e-6 * dt.max(1.0) + 1e-6 {
-            return Err(ScenarioError::Inconsistent {
-                file: fcd_file,
-                message: format!(
-                    "vehicle `{vehicle}`: records not evenly spaced: step {step:.4} s from t = {} s to {} s (first step {dt:.4} s); \
-                     the vehicle was teleported or the FCD period differs from the step length",
-                    w[0].time, w[1].time
-                ),
-            });
-        }
-    }
-
-    // Route reconstruction and route distance.
-    let lane_of = |r: &Record| -> Result<usize, ScenarioError> {
-        net.lane_ix
-            .get(&r.lane)
-            .copied()
-            .ok_or_else(|| ScenarioError::Inconsistent {
-                file: fcd_file.clone(),
-                message: format!(
-                    "vehicle `{vehicle}` at t = {} s is on lane `{}`, which is not in the network {}",
-                    r.time,
-                    r.lane,
-                    net_path.display()
-                ),
-            })
-    };
-    let mut cur = lane_of(&recs[0])?;
-    let mut offset = 0.0;
-    let mut route: Vec<String> = vec![net.lanes[cur].id.clone()];
-    let mut speed_pairs = vec![(0.0, net.lanes[cur].speed)];
-    let mut grade_pairs: Vec<(f64, f64)> =
-        net.lanes[cur].grade.iter().map(|&(p, g)| (p, g)).collect();
-    // (tls index, link index, stop line)
-    let mut crossings: Vec<(usize, usize, f64)> = Vec::new();
-    let mut d = Vec::with_capacity(recs.len());
-    for r in recs {
-        let lane = lane_of(r)?;
-        if lane != cur {
-            let path = net.path(cur, lane).ok_or_else(|| ScenarioError::Inconsistent {
-                file: fcd_file.clone(),
-                message: format!(
-                    "vehicle `{vehicle}` moves from lane `{}` to lane `{}` at t = {} s, but the network {} does not connect them",
-                    net.lanes[cur].id,
-                    r.lane,
-                    r.time,
-                    net_path.display()
-                ),
-            })?;
-            for (from, arc) in path {
-                if !arc.lateral {
-                    let stop = offset + net.lanes[from].length;
-                    if let Some((t, li)) = arc.tl {
-                        crossings.push((t, li, stop - net.lanes[from].stop_offset));
-                    }
-                    offset = stop;
-                    let l = &net.lanes[arc.to];
-                    speed_pairs.push((offset, l.speed));
-                    grade_pairs.extend(l.grade.iter().map(|&(p, g)| (offset + p, g)));
-                }
-                route.push(net.lanes[arc.to].id.clone());
-            }
-            cur = lane;
-        }
-        let mut x = offset + r.pos;
-        if let Some(&prev) = d.last() {
-            if x < prev {
-                if prev - x > 0.05 {
-                    return Err(ScenarioError::Inconsistent {
-                        file: fcd_file.clone(),
-                        message: format!(
-                            "vehicle `{vehicle}` moves back {:.3} m along its route at t = {} s (lane `{}`, pos {}); lane lengths in the network do not match the FCD",
-                            prev - x,
-                            r.time,
-                            r.lane,
-                            r.pos
-                        ),
-                    });
-                }
-                x = prev; // rounding of lane lengths and positions (< 5 cm)
-            }
-        }
-        d.push(x);
-    }
-    if crossings.is_empty() {
-        return Err(ScenarioError::NoSignal {
-            vehicle: vehicle.to_string(),
-            route: abbreviate(&route),
-        });
-    }
-
-    // Signal timelines.
+    let route = trace_route(&net, net_path, &fcd_file, vehicle, recs)?;
     let t0 = recs[0].time;
     let t_end = recs[recs.len() - 1].time;
     let cover_end = (t_end + opts.lookahead_s).min(fcd.end_time.max(t_end));
-    let wanted: Vec<String> = crossings.iter().map(|c| net.tls_ids[c.0].clone()).collect();
-    let tls_file = tls_path.display().to_string();
-    let logs = read_tls(tls_path, &wanted)?;
-    let mut signals = Vec::new();
-    for &(t_ix, link, stop) in &crossings {
-        let tid = &net.tls_ids[t_ix];
-        let log = logs.get(tid).filter(|v| !v.is_empty()).ok_or_else(|| ScenarioError::Inconsistent {
-            file: tls_file.clone(),
-            message: format!(
-                "no <tlsState> records for traffic light `{tid}`, which vehicle `{vehicle}` passes \
-                 (add <timedEvent type=\"SaveTLSSwitchStates\" source=\"{tid}\" dest=...> to the run)"
-            ),
-        })?;
-        if log[0].0 > t0 + 1e-9 {
-            return Err(ScenarioError::Inconsistent {
-                file: tls_file.clone(),
-                message: format!(
-                    "traffic light `{tid}`: first record at t = {} s, after the vehicle's first FCD record at t = {t0} s; the state at the trip start is unknown",
-                    log[0].0
-                ),
-            });
-        }
-        let mut intervals: Vec<SignalInterval> = Vec::new();
-        for (j, (t, state)) in log.iter().enumerate() {
-            let next = log.get(j + 1).map(|x| x.0).unwrap_or(f64::INFINITY);
-            let (a, b) = (t.max(t0), next.min(cover_end));
-            let c = state.as_bytes().get(link).copied().ok_or_else(|| ScenarioError::Inconsistent {
-                file: tls_file.clone(),
-                message: format!(
-                    "traffic light `{tid}` at t = {t} s: state \"{state}\" has {} links, but the network's connection uses linkIndex {link}",
-                    state.len()
-                ),
-            })?;
-            let st = link_state(c).ok_or_else(|| {
-                ScenarioError::invalid(
-                    &tls_file,
-                    format!("<tlsState id=\"{tid}\" time=\"{t}\">"),
-                    "state",
-                    "SUMO link states (GgyYrRuosO)",
-                    format!("{:?} at index {link}", c as char),
-                )
-            })?;
-            if b <= a {
-                continue;
-            }
-            match intervals.last_mut() {
-                Some(last) if last.state == st => last.end_s = b - t0,
-                _ => intervals.push(SignalInterval {
-                    start_s: a - t0,
-                    end_s: b - t0,
-                    state: st,
-                }),
-            }
-        }
-        signals.push(Signal {
-            id: format!("{tid}:{link}"),
-            stop_line_m: stop,
-            intervals,
-        });
-    }
-
-    // Samples: a is the forward difference of speed.
-    let n = recs.len();
-    let lead: Vec<LeadSample> = (0..n)
-        .map(|k| LeadSample {
-            t: ((recs[k].time - t0) * 1e6).round() / 1e6,
-            d: d[k],
-            v: recs[k].speed.max(0.0),
-            a: if k + 1 < n {
-                (recs[k + 1].speed.max(0.0) - recs[k].speed.max(0.0)) / dt
-            } else {
-                0.0
-            },
-        })
-        .collect();
+    let signals = signal_timelines(&net, tls_path, &route.crossings, vehicle, t0, cover_end)?;
+    let lead = lead_samples(recs, &route.distance_m, dt);
+    let Route {
+        lanes,
+        speed_pairs,
+        mut grade_pairs,
+        ..
+    } = route;
     grade_pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let sc = Scenario {
         name: opts
@@ -914,9 +783,9 @@ pub fn import(
                 .collect(),
             notes: Some(format!(
                 "route of {} lanes; first lane {}, last lane {}",
-                route.len(),
-                route[0],
-                route[route.len() - 1]
+                lanes.len(),
+                lanes[0],
+                lanes[lanes.len() - 1]
             )),
         },
         lead,
@@ -931,4 +800,281 @@ pub fn import(
     };
     sc.validate(&format!("import of `{vehicle}` from {fcd_file}"))?;
     Ok(sc)
+}
+
+/// The vehicle has at least two FCD records, evenly spaced; returns the
+/// record period, s.
+fn check_trajectory(fcd: &Fcd, fcd_file: &str, vehicle: &str) -> Result<f64, ScenarioError> {
+    let recs = &fcd.records;
+    if recs.is_empty() {
+        let hint = if fcd.other_ids.is_empty() {
+            " (the file has no vehicle records)".to_string()
+        } else {
+            format!("; ids in the file include: {}", fcd.other_ids.join(", "))
+        };
+        return Err(ScenarioError::UnknownVehicle {
+            file: fcd_file.to_string(),
+            vehicle: vehicle.to_string(),
+            hint,
+        });
+    }
+    if recs.len() < 2 {
+        return Err(ScenarioError::Inconsistent {
+            file: fcd_file.to_string(),
+            message: format!("vehicle `{vehicle}` has a single FCD record; need a trajectory"),
+        });
+    }
+    let dt = recs[1].time - recs[0].time;
+    for w in recs.windows(2) {
+        let step = w[1].time - w[0].time;
+        if step.is_nan() || step <= 0.0 || (step - dt).abs() > 1e-6 * dt.max(1.0) + 1e-6 {
+            return Err(ScenarioError::Inconsistent {
+                file: fcd_file.to_string(),
+                message: format!(
+                    "vehicle `{vehicle}`: records not evenly spaced: step {step:.4} s from t = {} s to {} s (first step {dt:.4} s); \
+                     the vehicle was teleported or the FCD period differs from the step length",
+                    w[0].time, w[1].time
+                ),
+            });
+        }
+    }
+    Ok(dt)
+}
+
+/// A signalized connection on the vehicle's route.
+#[derive(Debug, Clone, Copy)]
+struct Crossing {
+    /// Index of the traffic light in [`Network::traffic_lights`].
+    tls: usize,
+    /// The connection's index in the traffic light's state string.
+    link: usize,
+    /// Route distance of the stop line, m.
+    stop_line_m: f64,
+}
+
+/// The vehicle's route through the network.
+#[derive(Debug)]
+struct Route {
+    /// Lane ids in driving order (lane changes included).
+    lanes: Vec<String>,
+    /// Route distance of each FCD record, m (never decreasing).
+    distance_m: Vec<f64>,
+    /// (route distance m, speed limit m/s) at each lane start.
+    speed_pairs: Vec<(f64, f64)>,
+    /// (route distance m, grade rad) pieces, unsorted.
+    grade_pairs: Vec<(f64, f64)>,
+    /// Signalized connections passed, in route order.
+    crossings: Vec<Crossing>,
+}
+
+/// Expand the vehicle's lane sequence into a connected lane path and
+/// measure each record's route distance (the module docs say how). Fails
+/// when a lane is unknown, two consecutive lanes are not connected, the
+/// vehicle moves back by more than 5 cm, or the route has no signal.
+fn trace_route(
+    net: &Network,
+    net_path: &Path,
+    fcd_file: &str,
+    vehicle: &str,
+    recs: &[Record],
+) -> Result<Route, ScenarioError> {
+    let lane_of = |r: &Record| -> Result<usize, ScenarioError> {
+        net.lane_ix
+            .get(&r.lane)
+            .copied()
+            .ok_or_else(|| ScenarioError::Inconsistent {
+                file: fcd_file.to_string(),
+                message: format!(
+                    "vehicle `{vehicle}` at t = {} s is on lane `{}`, which is not in the network {}",
+                    r.time,
+                    r.lane,
+                    net_path.display()
+                ),
+            })
+    };
+    let mut cur = lane_of(&recs[0])?;
+    let mut offset = 0.0;
+    let mut route: Vec<String> = vec![net.lanes[cur].id.clone()];
+    let mut speed_pairs = vec![(0.0, net.lanes[cur].speed)];
+    let mut grade_pairs: Vec<(f64, f64)> =
+        net.lanes[cur].grade.iter().map(|&(p, g)| (p, g)).collect();
+    let mut crossings: Vec<Crossing> = Vec::new();
+    let mut d = Vec::with_capacity(recs.len());
+    for r in recs {
+        let lane = lane_of(r)?;
+        if lane != cur {
+            let path = net.path(cur, lane).ok_or_else(|| ScenarioError::Inconsistent {
+                file: fcd_file.to_string(),
+                message: format!(
+                    "vehicle `{vehicle}` moves from lane `{}` to lane `{}` at t = {} s, but the network {} does not connect them",
+                    net.lanes[cur].id,
+                    r.lane,
+                    r.time,
+                    net_path.display()
+                ),
+            })?;
+            for (from, arc) in path {
+                if !arc.lateral {
+                    let stop = offset + net.lanes[from].length;
+                    if let Some((tls, link)) = arc.tl {
+                        crossings.push(Crossing {
+                            tls,
+                            link,
+                            stop_line_m: stop - net.lanes[from].stop_offset,
+                        });
+                    }
+                    offset = stop;
+                    let l = &net.lanes[arc.to];
+                    speed_pairs.push((offset, l.speed));
+                    grade_pairs.extend(l.grade.iter().map(|&(p, g)| (offset + p, g)));
+                }
+                route.push(net.lanes[arc.to].id.clone());
+            }
+            cur = lane;
+        }
+        let mut x = offset + r.pos;
+        if let Some(&prev) = d.last() {
+            if x < prev {
+                if prev - x > 0.05 {
+                    return Err(ScenarioError::Inconsistent {
+                        file: fcd_file.to_string(),
+                        message: format!(
+                            "vehicle `{vehicle}` moves back {:.3} m along its route at t = {} s (lane `{}`, pos {}); lane lengths in the network do not match the FCD",
+                            prev - x,
+                            r.time,
+                            r.lane,
+                            r.pos
+                        ),
+                    });
+                }
+                x = prev; // rounding of lane lengths and positions (< 5 cm)
+            }
+        }
+        d.push(x);
+    }
+    if crossings.is_empty() {
+        return Err(ScenarioError::NoSignal {
+            vehicle: vehicle.to_string(),
+            route: abbreviate(&route),
+        });
+    }
+    Ok(Route {
+        lanes: route,
+        distance_m: d,
+        speed_pairs,
+        grade_pairs,
+        crossings,
+    })
+}
+
+/// The timeline of each crossing's signal from the traffic-light log,
+/// rebased to `t0` and covering [t0, `cover_end`] (SUMO times, s).
+fn signal_timelines(
+    net: &Network,
+    tls_path: &Path,
+    crossings: &[Crossing],
+    vehicle: &str,
+    t0: f64,
+    cover_end: f64,
+) -> Result<Vec<Signal>, ScenarioError> {
+    let wanted: Vec<String> = crossings
+        .iter()
+        .map(|c| net.tls_ids[c.tls].clone())
+        .collect();
+    let tls_file = tls_path.display().to_string();
+    let logs = read_tls(tls_path, &wanted)?;
+    let mut signals = Vec::new();
+    for c in crossings {
+        let (link, stop) = (c.link, c.stop_line_m);
+        let tid = &net.tls_ids[c.tls];
+        let log = logs.get(tid).filter(|v| !v.is_empty()).ok_or_else(|| ScenarioError::Inconsistent {
+            file: tls_file.clone(),
+            message: format!(
+                "no <tlsState> records for traffic light `{tid}`, which vehicle `{vehicle}` passes \
+                 (add <timedEvent type=\"SaveTLSSwitchStates\" source=\"{tid}\" dest=...> to the run)"
+            ),
+        })?;
+        if log[0].0 > t0 + 1e-9 {
+            return Err(ScenarioError::Inconsistent {
+                file: tls_file.clone(),
+                message: format!(
+                    "traffic light `{tid}`: first record at t = {} s, after the vehicle's first FCD record at t = {t0} s; the state at the trip start is unknown",
+                    log[0].0
+                ),
+            });
+        }
+        let intervals = link_intervals(log, tid, link, &tls_file, t0, cover_end)?;
+        signals.push(Signal {
+            id: format!("{tid}:{link}"),
+            stop_line_m: stop,
+            intervals,
+        });
+    }
+    Ok(signals)
+}
+
+/// The states of link `link` of traffic light `tid` over its `log` of
+/// (time s, state string) records, merged into intervals rebased to `t0`
+/// and clipped to [t0, `cover_end`].
+fn link_intervals(
+    log: &[(f64, String)],
+    tid: &str,
+    link: usize,
+    tls_file: &str,
+    t0: f64,
+    cover_end: f64,
+) -> Result<Vec<SignalInterval>, ScenarioError> {
+    let mut intervals: Vec<SignalInterval> = Vec::new();
+    for (j, (t, state)) in log.iter().enumerate() {
+        let next = log.get(j + 1).map(|x| x.0).unwrap_or(f64::INFINITY);
+        let (a, b) = (t.max(t0), next.min(cover_end));
+        let c = state.as_bytes().get(link).copied().ok_or_else(|| ScenarioError::Inconsistent {
+            file: tls_file.to_string(),
+            message: format!(
+                "traffic light `{tid}` at t = {t} s: state \"{state}\" has {} links, but the network's connection uses linkIndex {link}",
+                state.len()
+            ),
+        })?;
+        let st = link_state(c).ok_or_else(|| {
+            ScenarioError::invalid(
+                tls_file,
+                format!("<tlsState id=\"{tid}\" time=\"{t}\">"),
+                "state",
+                "SUMO link states (GgyYrRuosO)",
+                format!("{:?} at index {link}", c as char),
+            )
+        })?;
+        if b <= a {
+            continue;
+        }
+        match intervals.last_mut() {
+            Some(last) if last.state == st => last.end_s = b - t0,
+            _ => intervals.push(SignalInterval {
+                start_s: a - t0,
+                end_s: b - t0,
+                state: st,
+            }),
+        }
+    }
+    Ok(intervals)
+}
+
+/// The lead's samples: time rebased to the first record (rounded to 1 µs),
+/// route distance `d`, speed (negative rounding clipped to 0), and the
+/// forward difference of speed over the period `dt` as acceleration.
+fn lead_samples(recs: &[Record], d: &[f64], dt: f64) -> Vec<LeadSample> {
+    let t0 = recs[0].time;
+    let n = recs.len();
+    (0..n)
+        .map(|k| LeadSample {
+            t: ((recs[k].time - t0) * 1e6).round() / 1e6,
+            d: d[k],
+            v: recs[k].speed.max(0.0),
+            a: if k + 1 < n {
+                (recs[k + 1].speed.max(0.0) - recs[k].speed.max(0.0)) / dt
+            } else {
+                0.0
+            },
+        })
+        .collect()
 }
