@@ -23,7 +23,8 @@
 //! - [`baseline`] — lead-vehicle energy with the 1:1 rule and the
 //!   instantaneous optimal split.
 //! - [`scenario`] — traffic scenarios (lead trajectory + signals), the SUMO
-//!   importer.
+//!   importer (`scenario::sumo`, feature `sumo`), figures
+//!   (`scenario::plot`, feature `figures`).
 //! - [`solver`] — the structure-exploiting interior-point OCP solver (the
 //!   `ecodrive-solver` crate, re-exported).
 //! - [`ocp`] — the eco-driving optimal control problem and its interchange
@@ -32,9 +33,29 @@
 //!   windows, OCP assembly, fallback.
 //! - [`sim`] — the closed loop (plant, split layer, safety layer) and its
 //!   metrics.
-//! - [`study`] — batches of runs (reproduction of the reference, sweeps).
-//! - [`report`] — figures.
-//! - [`cosim`] — live co-simulation in SUMO over TraCI.
+//! - [`study`] — batches of runs (reproduction of the reference, sweeps:
+//!   grid, shards, the typed table with CSV and Parquet I/O, merge,
+//!   statistics; the temperature study).
+//! - [`report`] — rendering: the markdown reports and, with the `figures`
+//!   feature, every figure.
+//! - `cosim` — live co-simulation in SUMO over TraCI (feature `sumo`).
+//!
+//! # Cargo features
+//!
+//! All three are on by default, so `ecodrive = "0.1"` is the whole
+//! library; `default-features = false` is the controller-only build (car,
+//! MPC, closed loop, scenarios, studies with CSV tables), which compiles
+//! neither plotters, Parquet nor quick-xml.
+//!
+//! | feature | adds | dependency |
+//! |---|---|---|
+//! | `figures` | every PNG figure (`report::*` plots, `scenario::plot`, `cosim::plots`) | plotters |
+//! | `parquet` | `sweep.parquet` beside `sweep.csv` (`Table::write_parquet`) | parquet (no Arrow) |
+//! | `sumo` | the SUMO importer `scenario::sumo` and the co-simulation `cosim` | quick-xml, clap (the predictor kinds' `ValueEnum`) |
+//!
+//! The solver alone is the `ecodrive-solver` crate (no dependency but
+//! `thiserror`); the `ecodrive` command-line tool is the `ecodrive-cli`
+//! crate, which enables every feature.
 //!
 //! The embedding API: [`Car`] (a preset with its plant and surrogates,
 //! built once), the [`Controller`] trait (implemented by [`mpc::Mpc`] and
@@ -69,7 +90,30 @@
 //! # Ok::<(), ecodrive::Error>(())
 //! ```
 //!
-//! Drive the controller from your own simulator loop: see [`controller`].
+//! Drive the controller from your own simulator loop: one [`Controller::update`]
+//! per update interval with the measured state, the lead's prediction and
+//! the road; apply the returned plan's inputs to your plant until the next
+//! update:
+//!
+//! ```
+//! use ecodrive::mpc::{Measured, Mpc, MpcOptions, Prediction};
+//! use ecodrive::{Car, Controller, Road};
+//!
+//! let car = Car::defaults()?;
+//! let (n, dt) = (car.config().horizon_steps(), car.config().controller.dt_s);
+//! let mut mpc = Mpc::new(&car, MpcOptions::default());
+//! // Your simulator's state: the car 30 m behind a lead cruising at 12 m/s.
+//! let lead = Prediction::constant_speed(30.0, 12.0, n, dt);
+//! let now = Measured {
+//!     d_m: 0.0, v_mps: 12.0, soc: 0.8, temp_c: 25.0, t_front_nm: 20.0, t_rear_nm: 20.0,
+//! };
+//! let plan = mpc.update(0.0, &now, &lead, &Road::default());
+//! let first = &plan.inputs[0]; // front/rear torque N·m and brake force N for the next dt
+//! assert!(first.t_front_nm.is_finite() && first.t_rear_nm.is_finite());
+//! # Ok::<(), ecodrive::Error>(())
+//! ```
+//!
+//! A whole loop on ecodrive's plant is in [`controller`]'s docs.
 #![warn(missing_docs)]
 
 pub mod baseline;
