@@ -26,11 +26,13 @@
 //! the run's wall time `wall_s`. The columns in [`TIMING_COLUMNS`] are wall
 //! clock measurements and differ between otherwise identical runs.
 //!
-//! Layout: [`grid`](Grid) (the grid, its runs, shards), the runs
-//! themselves ([`run_specs`]), the typed [`Table`] with its CSV and Parquet
-//! I/O, the [`Manifest`] of an output directory and [`merge`], the
-//! resume [`Journal`], statistics ([`GroupStats`], [`SafetyTotals`]); the
-//! markdown of a sweep is rendered by [`crate::report::sweep`].
+//! Submodules by concern: the [`Grid`], its [`RunSpec`]s and [`Shard`]s
+//! (`grid.rs`); running them ([`run_specs`], `runs.rs`); the typed
+//! [`Table`] with its CSV and Parquet I/O (`table.rs`); the [`Manifest`] of
+//! an output directory and [`merge`] (`manifest.rs`); the resume
+//! [`Journal`] (`journal.rs`); statistics ([`GroupStats`], [`SafetyTotals`],
+//! `stats.rs`). The markdown of a sweep is rendered by
+//! [`crate::report::sweep`].
 
 mod grid;
 mod journal;
