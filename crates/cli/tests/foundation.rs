@@ -184,6 +184,7 @@ fn cli_reports_bad_vehicle_file_and_bad_cycle_clearly() {
         .arg("--vehicle")
         .arg(&car)
         .args(["motors"])
+        .current_dir(dir.path()) // the default output folder out/motors lands there
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
