@@ -113,6 +113,56 @@ fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
     assert!(v_max <= 13.89 * 1.005, "top speed {v_max}");
 }
 
+/// The fallback chain through an actuated light whose switch moves: on
+/// the small network with seed 1 the actuated J2 turns green for the
+/// ego's link at 57 s, predicted (its programmed 42 s) to last to 99 s;
+/// the update at 57 s plans to cross in it; at 58 s the detectors' gap
+/// says it ends at 62 s. Every update from 58 s on is made to fail, so the
+/// shifted plans and the car-following law drive the car through J2: no
+/// red crossing, no collision. (The corridor case, where the shifted plan
+/// itself reached the stop line, is covered by the unit test of the
+/// refusal, `cosim::run::tests`; docs/COSIM.md, "Safety".)
+#[test]
+fn failing_updates_through_an_actuated_light_that_gaps_out_never_cross_on_red() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("red.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into()];
+    o.until_s = 130.0;
+    o.fail_updates_from_s = Some(58.0);
+    let res = run(&c.car, &o, &|_| {}).expect("co-simulation runs");
+    let ct = &res.controlled["ego"];
+    // the situation happened: J2's predicted switch came 37 s earlier
+    let pred_at = |t: f64| {
+        ct.signal_predictions
+            .iter()
+            .find(|p| p.tls == "J2" && (p.t_s - t).abs() < 1e-6)
+            .map(|p| p.predicted_s)
+    };
+    let (p57, p58) = (pred_at(57.0), pred_at(58.0));
+    assert!(
+        p57.is_some_and(|e| e > 90.0) && p58.is_some_and(|e| e < 65.0),
+        "J2's predicted end of green at 57 s and 58 s: {p57:?}, {p58:?}"
+    );
+    let at57 = ct.updates.iter().find(|u| (u.t_s - 57.0).abs() < 1e-6);
+    assert!(
+        at57.is_some_and(|u| u.chosen.starts_with("J2:5@")),
+        "the update at 57 s planned to cross J2 in that green: {at57:?}"
+    );
+    assert!(
+        ct.updates
+            .iter()
+            .filter(|u| u.t_s >= 58.0)
+            .all(|u| u.source != ecodrive::mpc::PlanSource::Mpc),
+        "every update from 58 s failed"
+    );
+    assert_eq!(ct.red_crossings, 0);
+    assert_eq!(res.vehicles["ego"].collisions, 0);
+    assert!(res.vehicles["ego"].arrive_s.is_some(), "the trip ends");
+}
+
 #[test]
 fn lead_that_turns_off_then_the_oracle_predicts_it_best() {
     let dir = tempfile::tempdir().unwrap();

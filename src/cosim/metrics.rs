@@ -187,6 +187,9 @@ pub struct ControlledSummary {
     pub fallbacks: usize,
     /// Safety-layer interventions (episodes).
     pub safety_interventions: usize,
+    /// Shifted fallback plans refused because they would cross a stop line
+    /// that is not green (the car-following law drove instead).
+    pub shifted_plans_refused: usize,
     /// Leader changes seen at updates.
     pub leader_changes: usize,
     /// Distinct leaders.
@@ -453,6 +456,7 @@ pub fn summarize(
                 .filter(|u| u.source != PlanSource::Mpc)
                 .count(),
             safety_interventions: ct.safety_events,
+            shifted_plans_refused: ct.shifted_plans_refused,
             leader_changes: ct.leader_changes,
             leaders: ct.leaders.clone(),
             emergency_brakes: tr.emergency_brakes,

@@ -85,6 +85,10 @@ pub struct CosimOptions {
     pub work_dir: PathBuf,
     /// Look-ahead of `getLeader`, m.
     pub leader_look_ahead_m: f64,
+    /// Robustness tests: from this time on (s) every MPC update of every
+    /// controlled car is made to fail ([`crate::mpc::Fault::SolverFailure`]),
+    /// so that the fallback chain drives. `None`: no fault.
+    pub fail_updates_from_s: Option<f64>,
 }
 
 /// The controller's options without the wall-clock cap per solve: the
@@ -114,6 +118,7 @@ impl CosimOptions {
             mpc: deterministic_mpc_options(),
             work_dir,
             leader_look_ahead_m: 250.0,
+            fail_updates_from_s: None,
         }
     }
 }
@@ -239,6 +244,10 @@ pub struct ControlledTrace {
     pub yellow_crossings: usize,
     /// Safety interventions (episodes).
     pub safety_events: usize,
+    /// Fallback plans (the previous plan, shifted) refused because they
+    /// would cross a stop line that the signals now known show not green;
+    /// the car-following law drove instead.
+    pub shifted_plans_refused: usize,
     /// Safety steps.
     pub safety_steps: usize,
     /// Leader changes seen at updates (a different vehicle, or none).
@@ -837,6 +846,7 @@ fn run_loop(
                             red_crossings: 0,
                             yellow_crossings: 0,
                             safety_events: 0,
+                            shifted_plans_refused: 0,
                             safety_steps: 0,
                             leader_changes: 0,
                             leaders: Vec::new(),
@@ -1140,6 +1150,7 @@ fn run_loop(
         // 6. MPC updates in parallel, one car per task
         let tm = Instant::now();
         let due_set: HashSet<usize> = due.iter().copied().collect();
+        let fail_from = opts.fail_updates_from_s;
         let updates: Vec<(usize, Plan, UpdateRecord)> = cars
             .par_iter_mut()
             .enumerate()
@@ -1154,14 +1165,34 @@ fn run_loop(
                     t_rear_nm: car.tr_fb,
                     temp_c: car.x.temp_c,
                 };
+                if fail_from.is_some_and(|t0| t >= t0 - 1e-9) {
+                    car.mpc.inject_fault(crate::mpc::Fault::SolverFailure);
+                }
                 let plan = car.mpc.update(t, &meas, pred, &car.sc.road());
                 let rec = car.mpc.last_record()?.clone();
                 Some((i, plan, rec))
             })
             .collect();
         res.mpc_s += tm.elapsed().as_secs_f64();
-        for (i, plan, rec) in updates {
+        for (i, mut plan, rec) in updates {
             let car = &mut cars[i];
+            // the previous plan, shifted, was made for the signal timeline
+            // of an earlier update: an actuated light may have moved its
+            // switch since, so it must not carry the car over a stop line
+            // that is no longer green then
+            if plan.source == PlanSource::ShiftedPlan {
+                let grade = car.obs.as_ref().map_or(0.0, |o| o.slope_rad);
+                if plan_crosses_not_green(&plan, plant, &car.x, grade, dt, &car.sc.signals) {
+                    car.trace.shifted_plans_refused += 1;
+                    plan = Plan {
+                        t0_s: t,
+                        inputs: Vec::new(),
+                        positions_m: Vec::new(),
+                        speeds_mps: Vec::new(),
+                        source: PlanSource::CarFollowing,
+                    };
+                }
+            }
             car.plan = Some(plan);
             car.trace.updates.push(rec);
             car.force_update = false;
@@ -1355,6 +1386,34 @@ fn run_loop(
         }
     }
     Ok(res)
+}
+
+/// Whether `plan`, driven on the plant from `x` (at the plan's start) on a
+/// constant `grade_rad`, carries the car's front bumper over a stop line of
+/// `signals` during a step in which that signal is not green.
+fn plan_crosses_not_green(
+    plan: &Plan,
+    plant: &Plant,
+    x: &PlantState,
+    grade_rad: f64,
+    dt: f64,
+    signals: &[Signal],
+) -> bool {
+    let mut s = *x;
+    for (k, u) in plan.inputs.iter().enumerate() {
+        let t_k = plan.t0_s + k as f64 * dt;
+        let next = plant.step(&s, u, grade_rad, dt).next;
+        for sig in signals {
+            if s.d_m <= sig.stop_line_m
+                && sig.stop_line_m < next.d_m
+                && sig.state_at(t_k) != SignalState::Green
+            {
+                return true;
+            }
+        }
+        s = next;
+    }
+    false
 }
 
 /// The speed limit along the controlled car's route from its position
@@ -1556,4 +1615,61 @@ fn oracle_lookahead(
         car.pred = Some((pred, o.leader.as_ref().map(|l| l.0.clone()), 0.0));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::SignalInterval;
+
+    fn light(stop_line_m: f64, red_until_s: f64) -> Signal {
+        Signal {
+            id: "J:0".into(),
+            stop_line_m,
+            intervals: vec![
+                SignalInterval {
+                    start_s: 0.0,
+                    end_s: red_until_s,
+                    state: SignalState::Red,
+                },
+                SignalInterval {
+                    start_s: red_until_s,
+                    end_s: 1e6,
+                    state: SignalState::Green,
+                },
+            ],
+        }
+    }
+
+    /// A coasting plan (no torque) at 10 m/s from d = 0 reaches a stop line
+    /// 30 m ahead after about 3 s: refused while the light is red then,
+    /// accepted when it turns green before, or when the line is beyond
+    /// the plan's reach.
+    #[test]
+    fn shifted_plan_is_refused_when_it_would_cross_on_red() {
+        let car = crate::Car::defaults().unwrap();
+        let plant = car.plant();
+        let dt = 0.1;
+        let x = PlantState {
+            t_s: 100.0,
+            d_m: 0.0,
+            v_mps: 10.0,
+            soc: 0.8,
+            temp_c: plant.initial_temperature_c(),
+        };
+        let plan = Plan {
+            t0_s: 100.0,
+            inputs: vec![PlantInput::default(); 50],
+            positions_m: Vec::new(),
+            speeds_mps: Vec::new(),
+            source: PlanSource::ShiftedPlan,
+        };
+        let crosses = |sigs: &[Signal]| plan_crosses_not_green(&plan, plant, &x, 0.0, dt, sigs);
+        assert!(crosses(&[light(30.0, 110.0)]), "red until 110 s");
+        assert!(!crosses(&[light(30.0, 102.0)]), "green from 102 s");
+        assert!(!crosses(&[light(80.0, 110.0)]), "line beyond 5 s of plan");
+        assert!(!crosses(&[]));
+        // a line already behind the car does not count
+        assert!(!crosses(&[light(-1.0, 110.0)]));
+    }
 }

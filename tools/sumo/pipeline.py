@@ -207,6 +207,13 @@ def build_net(work: Path, nodes: list[tuple[str, float, float]]) -> list[str]:
             "--no-turnarounds", "true",
             "--tls.default-type", "actuated",
             "--junctions.corner-detail", "5",
+            # A left turn from a 1-lane side street waits inside the junction
+            # for the opposing through traffic. With netconvert's default
+            # (1.8 m) that waiting point lies on the lane boundary, so the
+            # waiting car's front corner overlaps the opposing lane and
+            # every SUMO driver passing it collides (junction collision
+            # check). 2.5 m moves the point 3.3 m back (docs/COSIM.md).
+            "--internal-junctions.vehicle-width", "2.5",
             "--output.street-names", "false",
         ],
         work,
