@@ -107,21 +107,20 @@ fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
     );
     // speeds never above the lane limit of 13.89 m/s
     let v_max = ct.steps.iter().map(|s| s.v_mps).fold(0.0, f64::max);
-    // (the fallback car-following law of `mpc::fallback` aims at the
-    // preset's v_max, not the lane limit: a fallback step may exceed the
-    // limit slightly)
     assert!(v_max <= 13.89 * 1.005, "top speed {v_max}");
 }
 
-/// The fallback chain through an actuated light whose switch moves: on
-/// the small network with seed 1 the actuated J2 turns green for the
-/// ego's link at 57 s, predicted (its programmed 42 s) to last to 99 s;
-/// the update at 57 s plans to cross in it; at 58 s the detectors' gap
-/// says it ends at 62 s. Every update from 58 s on is made to fail, so the
-/// shifted plans and the car-following law drive the car through J2: no
-/// red crossing, no collision. (The corridor case, where the shifted plan
-/// itself reached the stop line, is covered by the unit test of the
-/// refusal, `cosim::run::tests`; docs/COSIM.md, "Safety".)
+/// The corridor's red crossing, same class (docs/COSIM.md, "Safety"): the
+/// controller plans to cross an actuated light in a green whose end is a
+/// prediction, the light then switches earlier (here: it gaps out), and
+/// the updates fail. On the small network with seed 1 the actuated J2
+/// turns green for the ego's link at 57 s, predicted (its programmed 42 s)
+/// to last to 99 s; the update at 57 s plans to cross in it; at 58 s the
+/// detectors' gap says it ends at 62 s (red from 65 s to 74 s). Every
+/// update from 58 s on is made to fail. Before the fix the shifted plan
+/// drove the car to 25 m before J2 at 13.8 m/s, where the car-following
+/// law could not stop at 3 m/s² any more, ignored the light and ran the
+/// red at 73.8 s.
 #[test]
 fn failing_updates_through_an_actuated_light_that_gaps_out_never_cross_on_red() {
     let dir = tempfile::tempdir().unwrap();
@@ -158,6 +157,20 @@ fn failing_updates_through_an_actuated_light_that_gaps_out_never_cross_on_red() 
             .all(|u| u.source != ecodrive::mpc::PlanSource::Mpc),
         "every update from 58 s failed"
     );
+    assert!(
+        ct.shifted_plans_refused >= 1,
+        "shifted plans that would have left the car unable to stop for J2's red were refused"
+    );
+    // the car-following law slowed for the red (below 10 m/s at 74 s, when
+    // J2 turned green) and kept to the lane's limit of 13.89 m/s
+    let at74 = ct
+        .steps
+        .iter()
+        .find(|s| (s.t_s - 74.0).abs() < 1e-6)
+        .map(|s| s.v_mps);
+    assert!(at74.is_some_and(|v| v < 10.0), "speed at 74 s: {at74:?}");
+    let v_max = ct.steps.iter().map(|s| s.v_mps).fold(0.0, f64::max);
+    assert!(v_max <= 13.89 * 1.005, "top speed {v_max}");
     assert_eq!(ct.red_crossings, 0);
     assert_eq!(res.vehicles["ego"].collisions, 0);
     assert!(res.vehicles["ego"].arrive_s.is_some(), "the trip ends");

@@ -190,6 +190,9 @@ pub struct ControlledSummary {
     /// Shifted fallback plans refused because they would cross a stop line
     /// that is not green (the car-following law drove instead).
     pub shifted_plans_refused: usize,
+    /// Steps in which the car-following law braked beyond the controller's
+    /// bound for a red light it would otherwise have run.
+    pub red_light_brake_steps: usize,
     /// Leader changes seen at updates.
     pub leader_changes: usize,
     /// Distinct leaders.
@@ -457,6 +460,7 @@ pub fn summarize(
                 .count(),
             safety_interventions: ct.safety_events,
             shifted_plans_refused: ct.shifted_plans_refused,
+            red_light_brake_steps: ct.red_light_brake_steps,
             leader_changes: ct.leader_changes,
             leaders: ct.leaders.clone(),
             emergency_brakes: tr.emergency_brakes,

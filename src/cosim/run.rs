@@ -248,6 +248,9 @@ pub struct ControlledTrace {
     /// would cross a stop line that the signals now known show not green;
     /// the car-following law drove instead.
     pub shifted_plans_refused: usize,
+    /// Steps in which the car-following law braked beyond the controller's
+    /// bound for a red light it would otherwise have run.
+    pub red_light_brake_steps: usize,
     /// Safety steps.
     pub safety_steps: usize,
     /// Leader changes seen at updates (a different vehicle, or none).
@@ -847,6 +850,7 @@ fn run_loop(
                             yellow_crossings: 0,
                             safety_events: 0,
                             shifted_plans_refused: 0,
+                            red_light_brake_steps: 0,
                             safety_steps: 0,
                             leader_changes: 0,
                             leaders: Vec::new(),
@@ -1182,7 +1186,15 @@ fn run_loop(
             // that is no longer green then
             if plan.source == PlanSource::ShiftedPlan {
                 let grade = car.obs.as_ref().map_or(0.0, |o| o.slope_rad);
-                if plan_crosses_not_green(&plan, plant, &car.x, grade, dt, &car.sc.signals) {
+                if plan_crosses_not_green(
+                    &plan,
+                    plant,
+                    &car.x,
+                    grade,
+                    dt,
+                    -c.a_min_mps2,
+                    &car.sc.signals,
+                ) {
                     car.trace.shifted_plans_refused += 1;
                     plan = Plan {
                         t0_s: t,
@@ -1241,10 +1253,14 @@ fn run_loop(
                     } else {
                         (car.x.d_m + 1e4, c.v_max_mps)
                     };
+                    // the law aims at the preset's top speed: here, at the
+                    // lane's limit (clamped to it)
+                    let mut law = cfg.clone();
+                    law.controller.v_max_mps = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
                     (
                         PlanSource::CarFollowing,
                         car_following_input(
-                            cfg,
+                            &law,
                             plant,
                             &car.sc.road(),
                             t,
@@ -1256,6 +1272,25 @@ fn run_loop(
                     )
                 }
             };
+            if source == PlanSource::CarFollowing {
+                if let Some(a) = red_light_decel(
+                    &car.sc.signals,
+                    t,
+                    car.x.d_m,
+                    car.x.v_mps,
+                    -c.a_min_mps2,
+                    opts.emergency_decel_mps2,
+                ) {
+                    let f = plant.vehicle.params.mass_kg * a
+                        - plant.vehicle.road_load_n(car.x.v_mps, o.slope_rad);
+                    u = PlantInput {
+                        t_front_nm: 0.0,
+                        t_rear_nm: 0.0,
+                        brake_n: f.max(0.0),
+                    };
+                    car.trace.red_light_brake_steps += 1;
+                }
+            }
             let u_plan = u;
             if source != PlanSource::CarFollowing {
                 let w = plant.drivetrain.omega(car.x.v_mps);
@@ -1390,15 +1425,29 @@ fn run_loop(
 
 /// Whether `plan`, driven on the plant from `x` (at the plan's start) on a
 /// constant `grade_rad`, carries the car's front bumper over a stop line of
-/// `signals` during a step in which that signal is not green.
+/// `signals` during a step in which that signal is not green, or leaves
+/// it, at some step, too close to a stop line to stop before it at
+/// `decel_mps2` (positive) while that signal will not be green when the
+/// car gets there at its speed then (the car-following law would not stop
+/// for it any more).
 fn plan_crosses_not_green(
     plan: &Plan,
     plant: &Plant,
     x: &PlantState,
     grade_rad: f64,
     dt: f64,
+    decel_mps2: f64,
     signals: &[Signal],
 ) -> bool {
+    let committed = |s: &PlantState, t: f64| {
+        signals.iter().any(|sig| {
+            let dist = sig.stop_line_m - s.d_m;
+            dist > 0.0
+                && s.v_mps > 0.1
+                && s.v_mps * s.v_mps / (2.0 * decel_mps2) > dist
+                && sig.state_at(t + dist / s.v_mps) != SignalState::Green
+        })
+    };
     let mut s = *x;
     for (k, u) in plan.inputs.iter().enumerate() {
         let t_k = plan.t0_s + k as f64 * dt;
@@ -1411,9 +1460,43 @@ fn plan_crosses_not_green(
                 return true;
             }
         }
+        // committed at a step start is only a fault if the car could still
+        // stop at the plan's start (else no fallback stops it either)
+        if k > 0 && committed(&s, t_k) && !committed(x, plan.t0_s) {
+            return true;
+        }
         s = next;
     }
-    false
+    let t_end = plan.t0_s + plan.inputs.len() as f64 * dt;
+    committed(&s, t_end) && !committed(x, plan.t0_s)
+}
+
+/// Braking of the car-following law for a red light it would otherwise
+/// run: when the nearest stop line ahead will be red when the car gets
+/// there at its speed, and the car can no longer stop before it at the
+/// controller's deceleration bound (the law then ignores the light), but
+/// can at `emergency_decel_mps2` (positive), the deceleration that stops
+/// it 0.5 m before the line, m/s² (positive). `None`: no such light.
+fn red_light_decel(
+    signals: &[Signal],
+    t_s: f64,
+    d_m: f64,
+    v_mps: f64,
+    decel_mps2: f64,
+    emergency_decel_mps2: f64,
+) -> Option<f64> {
+    let sig = signals
+        .iter()
+        .filter(|s| s.stop_line_m > d_m)
+        .min_by(|a, b| a.stop_line_m.total_cmp(&b.stop_line_m))?;
+    let room = sig.stop_line_m - d_m - 0.5;
+    if v_mps <= 0.1 || room <= 0.0 {
+        return None;
+    }
+    let need = v_mps * v_mps / (2.0 * room);
+    let arrival = t_s + (sig.stop_line_m - d_m) / v_mps;
+    (sig.state_at(arrival) == SignalState::Red && need > decel_mps2 && need <= emergency_decel_mps2)
+        .then_some(need)
 }
 
 /// The speed limit along the controlled car's route from its position
@@ -1664,12 +1747,32 @@ mod tests {
             speeds_mps: Vec::new(),
             source: PlanSource::ShiftedPlan,
         };
-        let crosses = |sigs: &[Signal]| plan_crosses_not_green(&plan, plant, &x, 0.0, dt, sigs);
+        let crosses =
+            |sigs: &[Signal]| plan_crosses_not_green(&plan, plant, &x, 0.0, dt, 3.0, sigs);
         assert!(crosses(&[light(30.0, 110.0)]), "red until 110 s");
         assert!(!crosses(&[light(30.0, 102.0)]), "green from 102 s");
         assert!(!crosses(&[light(80.0, 110.0)]), "line beyond 5 s of plan");
         assert!(!crosses(&[]));
         // a line already behind the car does not count
         assert!(!crosses(&[light(-1.0, 110.0)]));
+        // the plan ends about 12 m before a line that is red until 110 s,
+        // too close to stop at 3 m/s² (it arrives at ~106 s): refused
+        assert!(crosses(&[light(60.0, 110.0)]), "committed into a red");
+        assert!(!crosses(&[light(60.0, 104.0)]), "green at its arrival");
+    }
+
+    /// The car-following law's red-light braking: only when the light is
+    /// red at the arrival and the bound of 3 m/s² no longer stops the car,
+    /// but 6 m/s² does.
+    #[test]
+    fn red_light_braking_stops_before_the_line_when_the_law_would_not() {
+        let f = |line: f64, red_until: f64, v: f64| {
+            red_light_decel(&[light(line, red_until)], 72.0, 0.0, v, 3.0, 6.0)
+        };
+        let a = f(26.0, 74.0, 13.8).expect("brakes");
+        assert!((a - 13.8 * 13.8 / (2.0 * 25.5)).abs() < 1e-9, "{a}");
+        assert_eq!(f(26.0, 73.0, 13.8), None, "green when it gets there");
+        assert_eq!(f(60.0, 80.0, 13.8), None, "the law itself stops for it");
+        assert_eq!(f(12.0, 80.0, 13.8), None, "6 m/s² cannot stop it");
     }
 }
