@@ -93,15 +93,19 @@ impl Progress {
         } else {
             self.acceptable_count = 0;
         }
-        if self.iter >= opts.max_iter || t0.elapsed().as_secs_f64() > opts.max_time_s {
+        let out_of_time = t0.elapsed().as_secs_f64() > opts.max_time_s;
+        if self.iter >= opts.max_iter || out_of_time {
+            // A spent time budget says nothing about feasibility (a budget
+            // of 1 ns ends before the first iteration): it is reported as
+            // such, whatever the violation.
             return Some(if e0 <= opts.acceptable_tol {
                 Status::Acceptable
+            } else if out_of_time && self.iter < opts.max_iter {
+                Status::MaxTime
             } else if self.best_viol > t.infeasible_viol_tol {
                 Status::Infeasible
-            } else if self.iter >= opts.max_iter {
-                Status::MaxIterations
             } else {
-                Status::MaxTime
+                Status::MaxIterations
             });
         }
         if self.stall > t.stall_iter && viol > t.stall_viol && self.iter > t.stall_min_iter {
