@@ -1,7 +1,8 @@
 //! [`ClosedLoop`]: the MPC driving the plant behind a scenario's lead, one
 //! plant step at a time, recording every step.
 
-use super::{safety_triggered, Crossing, SimOptions, SimResult, SplitMode, StepRecord};
+use super::allocation::allocate;
+use super::{safety_triggered, Crossing, GapGuard, SimOptions, SimResult, SplitMode, StepRecord};
 use crate::car::Car;
 use crate::controller::Controller;
 use crate::models::{Plant, PlantInput, PlantState};
@@ -45,6 +46,9 @@ pub struct ClosedLoop {
     k: usize,
     /// The torques the controller is told are applied now, N·m.
     torques_fed_back: (f64, f64),
+    /// The motor torques the plant applied at the previous step (front,
+    /// rear), N·m: the centre of this step's rate boxes.
+    torques_applied: (f64, f64),
     plan: Option<Plan>,
     safety: SafetyState,
     result: SimResult,
@@ -75,6 +79,17 @@ struct SafetyState {
     /// The last update skipped during the episode: (time s, measured
     /// state, update index); replayed at a release between updates.
     skipped: Option<(f64, Measured, usize)>,
+}
+
+/// What the gap guard made of a step's input.
+enum Guarded {
+    /// The input keeps the guard's invariant.
+    Pass,
+    /// The input with the speed capped (motor torque cut, friction brake).
+    Capped(PlantInput),
+    /// Even braking at the emergency deceleration is refused: a safety
+    /// intervention.
+    Emergency,
 }
 
 fn cruise_input(plant: &Plant, v: f64, grade: f64) -> PlantInput {
@@ -135,6 +150,10 @@ impl ClosedLoop {
             crossings: Vec::new(),
             safety_steps: 0,
             safety_events: 0,
+            guard_steps: 0,
+            guard_emergency_steps: 0,
+            rate_limited_steps: 0,
+            traction_shortfall_max_nm: 0.0,
             updates_skipped_safety: 0,
             clamped_steps: 0,
             exported: Vec::new(),
@@ -151,6 +170,7 @@ impl ClosedLoop {
             x,
             k: 0,
             torques_fed_back: (init.t_front_nm, init.t_rear_nm),
+            torques_applied: (init.t_front_nm, init.t_rear_nm),
             plan: None,
             safety: SafetyState::default(),
             result,
@@ -266,24 +286,73 @@ impl ClosedLoop {
         }
     }
 
-    /// The planned total torque re-split per step on the plant's maps, when
-    /// that needs less traction power than the planned split.
-    fn resplit(&self, u: &mut PlantInput) {
-        let dt = &self.car.plant().drivetrain;
-        let w = dt.omega(self.x.v_mps);
-        let total = u.t_front_nm + u.t_rear_nm;
-        let maps = |front: bool, w: f64, t: f64| {
-            if front {
-                dt.front.power_w(w, t)
-            } else {
-                dt.rear.power_w(w, t)
-            }
+    /// The gap guard of this run ([`GapGuard`]): the hard minimum gap, the
+    /// emergency deceleration (at most 90 % of what the friction brake
+    /// alone gives), the lead's assumed worst case, the plant step.
+    pub fn gap_guard(&self) -> GapGuard {
+        let cfg = self.car.config();
+        let p = &self.car.plant().vehicle.params;
+        let brake = 0.9 * self.car.plant().drivetrain.brake_max_n / p.mass_kg;
+        GapGuard {
+            gap_hard_m: cfg.controller.gap_hard_min_m,
+            ego_decel_mps2: self.opts.emergency_decel_mps2.min(brake),
+            lead_decel_mps2: self.opts.lead_decel_max_mps2,
+            dt_s: self.schedule.dt,
+        }
+    }
+
+    /// Check the step's input `u` with the gap guard: pass it, cap the
+    /// speed it leads to (cutting positive motor torque down to no less
+    /// than `torque_floor` per motor first, then adding friction brake),
+    /// or ask for an emergency stop.
+    fn guard(
+        &self,
+        u: &PlantInput,
+        gap: f64,
+        v_lead: f64,
+        a_lead: f64,
+        grade: f64,
+        torque_floor: (f64, f64),
+    ) -> Guarded {
+        let g = self.gap_guard();
+        let plant = self.car.plant();
+        let (x, dt) = (&self.x, self.schedule.dt);
+        let v_next = plant.step(x, u, grade, dt).next.v_mps;
+        if g.allows(gap, x.v_mps, v_next, v_lead, a_lead) {
+            return Guarded::Pass;
+        }
+        let v_floor = (x.v_mps - g.ego_decel_mps2 * dt).max(0.0);
+        let Some(v_ok) = g.max_next_speed(gap, x.v_mps, v_lead, a_lead, v_floor, v_next) else {
+            return Guarded::Emergency;
         };
-        if let Some((tf, tr, p)) = dt.best_split_for_total(w, total, &maps) {
-            if p <= dt.traction_power_w(w, u.t_front_nm, u.t_rear_nm) {
-                u.t_front_nm = tf;
-                u.t_rear_nm = tr;
+        // Remove the force that separates the two speeds (a margin of
+        // 1e-9 m/s against rounding): the plant's acceleration is linear in
+        // the motor torques and the brake force.
+        let p = &plant.vehicle.params;
+        let mut force = p.mass_kg * (v_next - (v_ok - 1e-9).max(0.0)) / dt;
+        let mut w = *u;
+        if w.t_front_nm + w.t_rear_nm > 0.0 {
+            let lo_f = torque_floor.0.max(0.0).min(w.t_front_nm.max(0.0));
+            let lo_r = torque_floor.1.max(0.0).min(w.t_rear_nm.max(0.0));
+            let room = (w.t_front_nm.max(0.0) - lo_f) + (w.t_rear_nm.max(0.0) - lo_r);
+            let cut = (force / p.ratio_per_m).min(room);
+            if room > 0.0 && cut > 0.0 {
+                let k = cut / room;
+                if w.t_front_nm > 0.0 {
+                    w.t_front_nm -= k * (w.t_front_nm - lo_f);
+                }
+                if w.t_rear_nm > 0.0 {
+                    w.t_rear_nm -= k * (w.t_rear_nm - lo_r);
+                }
+                force -= cut * p.ratio_per_m;
             }
+        }
+        w.brake_n += force.max(0.0);
+        let v_capped = plant.step(x, &w, grade, dt).next.v_mps;
+        if g.allows(gap, x.v_mps, v_capped, v_lead, a_lead) {
+            Guarded::Capped(w)
+        } else {
+            Guarded::Emergency
         }
     }
 
@@ -316,7 +385,7 @@ impl ClosedLoop {
                 c.gap_hard_min_m,
             );
         let hold = self.opts.safety && self.safety.active && gap < c.gap_hard_min_m;
-        let safety = triggered || hold;
+        let mut safety = triggered || hold;
         let meas = Measured {
             d_m: x.d_m,
             v_mps: x.v_mps,
@@ -341,11 +410,35 @@ impl ClosedLoop {
                 ),
             ),
         };
-        let mut u = u_plan;
-        if self.opts.split == SplitMode::Resplit && source != PlanSource::CarFollowing {
-            self.resplit(&mut u);
-        }
+        // The applied torques within the rate limit the plan assumed
+        // (re-split on the plant's maps unless the split is as planned or
+        // the car-following law drives).
+        let resplit = self.opts.split == SplitMode::Resplit && source != PlanSource::CarFollowing;
+        let alloc = allocate(
+            &plant.drivetrain,
+            plant.drivetrain.omega(x.v_mps),
+            &u_plan,
+            self.torques_applied,
+            c.torque_rate_max_nmps * dt,
+            resplit,
+        );
+        let mut u = alloc.input;
         let grade = self.scenario.grade_at(x.d_m);
+        let mut guarded = false;
+        if self.opts.safety && self.opts.gap_guard && !safety {
+            match self.guard(&u, gap, lead.v, lead.a, grade, alloc.floor_nm) {
+                Guarded::Pass => {}
+                Guarded::Capped(w) => {
+                    u = w;
+                    guarded = true;
+                    self.result.guard_steps += 1;
+                }
+                Guarded::Emergency => {
+                    safety = true;
+                    self.result.guard_emergency_steps += 1;
+                }
+            }
+        }
         if safety {
             let f = plant.vehicle.params.mass_kg * self.opts.emergency_decel_mps2
                 - plant.vehicle.road_load_n(x.v_mps, grade);
@@ -365,6 +458,13 @@ impl ClosedLoop {
             self.schedule.force_update = true;
         }
         self.safety.active = safety;
+        if !safety && alloc.shortfall_nm.abs() > 1e-9 {
+            self.result.rate_limited_steps += 1;
+            self.result.traction_shortfall_max_nm = self
+                .result
+                .traction_shortfall_max_nm
+                .max(alloc.shortfall_nm);
+        }
         let r = plant.step(&x, &u, grade, dt);
         if r.clamped {
             self.result.clamped_steps += 1;
@@ -405,6 +505,7 @@ impl ClosedLoop {
             lead_a_mps2: lead.a,
             gap_m: gap,
             safety,
+            guard: guarded,
             source,
         });
         self.torques_fed_back = if safety {
@@ -412,6 +513,7 @@ impl ClosedLoop {
         } else {
             (u_plan.t_front_nm, u_plan.t_rear_nm)
         };
+        self.torques_applied = (r.applied.t_front_nm, r.applied.t_rear_nm);
         self.x = r.next;
         self.k += 1;
         self.result.steps.last()

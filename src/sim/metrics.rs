@@ -49,6 +49,12 @@ pub struct Summary {
     pub min_gap_m: f64,
     /// Smallest time headway gap/v over steps with v > 1 m/s, s.
     pub min_time_headway_s: f64,
+    /// Share of the moving time (steps with v > 1 m/s) spent below a 1 s
+    /// time headway gap/v, % (0 when the ego never moved).
+    pub time_headway_below_1s_pct: f64,
+    /// Share of the moving time below the preset's minimum time gap
+    /// `controller.h_min_s` (ISO 15622 asks ACC systems for ≥ 0.8 s), %.
+    pub time_headway_below_min_pct: f64,
     /// Smallest time to collision gap/(v_e − v_l) when closing, s.
     pub min_ttc_s: f64,
     /// Collisions (episodes of gap ≤ 0).
@@ -93,6 +99,20 @@ pub struct Summary {
     pub safety_interventions: usize,
     /// Safety-layer steps.
     pub safety_steps: usize,
+    /// Steps whose speed the gap guard capped (`sim::GapGuard`).
+    pub guard_steps: usize,
+    /// Safety steps forced by the gap guard (included in `safety_steps`).
+    pub guard_emergency_steps: usize,
+    /// Steps whose planned motor torque the torque-rate limit could not
+    /// deliver in full (`sim::allocation`).
+    pub rate_limited_steps: usize,
+    /// Largest traction torque the rate limit left undelivered at a step,
+    /// N·m (missing braking torque is made up by the friction brake).
+    pub traction_shortfall_max_nm: f64,
+    /// Largest change of a motor's applied torque from one step to the
+    /// next outside safety interventions, N·m (the limit is
+    /// `torque_rate_max_nmps · dt`).
+    pub torque_step_max_nm: f64,
     /// MPC updates skipped while the safety layer braked (not in `updates`).
     pub updates_skipped_safety: usize,
     /// Steps whose inputs the plant clamped.
@@ -229,14 +249,28 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
     // Safety and comfort.
     let mut min_gap = f64::INFINITY;
     let mut min_th = f64::INFINITY;
+    let (mut moving, mut below_1s, mut below_min) = (0usize, 0usize, 0usize);
     let mut min_ttc = f64::INFINITY;
     let mut collisions = 0;
     let mut overlapping = false;
     let (mut jerk_sq, mut jerk_max, mut n_jerk, mut a_max) = (0.0, 0.0f64, 0usize, 0.0f64);
+    let torque_step_max = steps
+        .windows(2)
+        .filter(|w| !w[0].safety && !w[1].safety)
+        .map(|w| {
+            (w[1].t_front_nm - w[0].t_front_nm)
+                .abs()
+                .max((w[1].t_rear_nm - w[0].t_rear_nm).abs())
+        })
+        .fold(0.0, f64::max);
     for (i, s) in steps.iter().enumerate() {
         min_gap = min_gap.min(s.gap_m);
         if s.ego_v_mps > 1.0 {
-            min_th = min_th.min(s.gap_m / s.ego_v_mps);
+            let th = s.gap_m / s.ego_v_mps;
+            min_th = min_th.min(th);
+            moving += 1;
+            below_1s += usize::from(th < 1.0);
+            below_min += usize::from(th < cfg.controller.h_min_s);
         }
         let closing = s.ego_v_mps - s.lead_v_mps;
         if closing > 1e-3 {
@@ -322,6 +356,16 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         travel_time_s: t_out - t_in.unwrap_or(0.0),
         min_gap_m: min_gap,
         min_time_headway_s: min_th,
+        time_headway_below_1s_pct: if moving > 0 {
+            100.0 * below_1s as f64 / moving as f64
+        } else {
+            0.0
+        },
+        time_headway_below_min_pct: if moving > 0 {
+            100.0 * below_min as f64 / moving as f64
+        } else {
+            0.0
+        },
         min_ttc_s: min_ttc,
         collisions,
         red_crossings: red,
@@ -352,6 +396,11 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         fallbacks_car_following: law,
         safety_interventions: res.safety_events,
         safety_steps: res.safety_steps,
+        guard_steps: res.guard_steps,
+        guard_emergency_steps: res.guard_emergency_steps,
+        rate_limited_steps: res.rate_limited_steps,
+        traction_shortfall_max_nm: res.traction_shortfall_max_nm,
+        torque_step_max_nm: torque_step_max,
         updates_skipped_safety: res.updates_skipped_safety,
         clamped_steps: res.clamped_steps,
         signals_extrapolated: res.extrapolated_signals.len(),

@@ -16,6 +16,9 @@
 //! needed); [`SplitMode::Planned`] applies the OCP's split as planned. Both
 //! are reported. The controller's torque state fed back at each update is
 //! the planned split (the re-split is an allocation layer beneath it).
+//! Either way each motor's applied torque changes by at most
+//! `torque_rate_max_nmps · dt` per step, the rate limit the plan assumed
+//! ([`allocation`]; a safety intervention drops the torques at once).
 //!
 //! **Safety layer.** Between updates the plant brakes at
 //! `emergency_decel_mps2` when [`safety_triggered`]: braking at the
@@ -25,11 +28,24 @@
 //! never produces. An episode holds the brake until the gap is back at
 //! `g_hard`; the MPC is reset meanwhile and re-plans at the release.
 //! Every intervention is counted.
+//!
+//! **Gap guard.** Beneath both, at every plant step, the [`GapGuard`]
+//! checks the input about to be applied on the measured state: from the
+//! state it leads to, braking at `emergency_decel_mps2` must keep the gap
+//! ≥ `g_hard` even if the lead brakes at `lead_decel_max_mps2` from now.
+//! If not, the step's speed is capped at the highest one that keeps it
+//! (motor torque cut within the rate limit, then the friction brake); if
+//! even braking at `emergency_decel_mps2` is refused (the lead braked
+//! harder than assumed), the step is a safety intervention as above. So
+//! the measured gap stays ≥ `g_hard` whatever the prediction said.
 
+pub mod allocation;
 mod closed_loop;
+mod guard;
 pub mod metrics;
 
 pub use closed_loop::ClosedLoop;
+pub use guard::GapGuard;
 
 use crate::car::Car;
 use crate::mpc::prediction::Prediction;
@@ -61,6 +77,11 @@ pub struct SimOptions {
     pub safety: bool,
     /// Deceleration of a safety intervention, m/s² (positive). Default 6.
     pub emergency_decel_mps2: f64,
+    /// The gap guard ([`GapGuard`]) on (only with `safety`). Default on.
+    pub gap_guard: bool,
+    /// Hardest braking the gap guard assumes of the lead, m/s²
+    /// (positive). Default 6 (as hard as the ego's emergency brake).
+    pub lead_decel_max_mps2: f64,
     /// Controller options.
     pub mpc: MpcOptions,
     /// Longest extension past the lead's trip to reach its end position, s.
@@ -88,6 +109,8 @@ impl Default for SimOptions {
             split: SplitMode::Resplit,
             safety: true,
             emergency_decel_mps2: 6.0,
+            gap_guard: true,
+            lead_decel_max_mps2: 6.0,
             mpc: MpcOptions::default(),
             max_extension_s: 240.0,
             predictor: None,
@@ -147,6 +170,9 @@ pub struct StepRecord {
     pub gap_m: f64,
     /// The safety layer acted at this step.
     pub safety: bool,
+    /// The gap guard capped this step's speed (a safety intervention the
+    /// guard forced is counted in `safety` instead).
+    pub guard: bool,
     /// Source of the inputs.
     pub source: PlanSource,
 }
@@ -179,6 +205,17 @@ pub struct SimResult {
     pub safety_steps: usize,
     /// Safety interventions (episodes).
     pub safety_events: usize,
+    /// Steps whose speed the gap guard capped.
+    pub guard_steps: usize,
+    /// Safety steps the gap guard forced (full braking refused by the
+    /// guard's invariant; included in `safety_steps`).
+    pub guard_emergency_steps: usize,
+    /// Steps whose planned motor total torque the rate boxes could not
+    /// deliver in full ([`allocation`]).
+    pub rate_limited_steps: usize,
+    /// Largest traction torque the rate boxes left undelivered at a step,
+    /// N·m (missing braking torque is made up by the friction brake).
+    pub traction_shortfall_max_nm: f64,
     /// MPC updates skipped because the safety layer was braking (their
     /// plans would not have been applied).
     pub updates_skipped_safety: usize,
