@@ -68,12 +68,17 @@ pub fn print_summary(s: &Summary) {
         s.r_m_pct, s.r_m_planned_pct, s.r_m_instantaneous_pct
     );
     println!("  safety      collisions {}   red crossings {}   yellow {}   min gap {:.2} m   min headway {:.2} s   min TTC {:.2} s", s.collisions, s.red_crossings, s.yellow_crossings, s.min_gap_m, s.min_time_headway_s, s.min_ttc_s);
+    println!("  headway     moving time below 1 s {:.1} %   below h_min {:.1} %   gap guard {} steps capped, {} emergency", s.time_headway_below_1s_pct, s.time_headway_below_min_pct, s.guard_steps, s.guard_emergency_steps);
     println!(
         "  comfort     max |a| {:.2} m/s²   jerk RMS {:.2} / max {:.2} m/s³   travel time {:.1} s",
         s.accel_max_abs_mps2, s.jerk_rms_mps3, s.jerk_max_mps3, s.travel_time_s
     );
     println!("  solver      {} updates   solve mean {:.2} ms  median {:.2}  p95 {:.2}  max {:.2} ms   iterations mean {:.1} max {}   candidates {:.2} (+{} pruned)", s.updates, 1e3 * s.solve_time_mean_s, 1e3 * s.solve_time_median_s, 1e3 * s.solve_time_p95_s, 1e3 * s.solve_time_max_s, s.iterations_mean, s.iterations_max, s.candidates_mean, s.candidates_pruned);
     println!("  fallbacks   {} (shifted plan {}, car-following {})   failures {}   safety interventions {} ({} steps)", s.fallbacks, s.fallbacks_shifted, s.fallbacks_car_following, s.solver_failures, s.safety_interventions, s.safety_steps);
+    if s.solver_failures > 0 {
+        println!("  failures    non-finite {}   iteration limit {}   time limit {}   infeasible {}   numerical {}   injected {}   other {}", s.failed_non_finite, s.failed_max_iterations, s.failed_max_time, s.failed_infeasible, s.failed_numerical, s.failed_injected, s.failed_other);
+    }
+    println!("  torques     largest step {:.2} N·m   rate-limited steps {}   largest traction shortfall {:.2} N·m", s.torque_step_max_nm, s.rate_limited_steps, s.traction_shortfall_max_nm);
     if !s.segment_complete {
         println!("  note        the ego did not reach the lead's final position within the run: its energy covers a shorter stretch");
     }

@@ -76,6 +76,16 @@ pub enum Fault {
     /// Every candidate's solve is treated as failed (status
     /// `injected_failure`).
     SolverFailure,
+    /// Every candidate's solve returns NaN (objective and trajectory):
+    /// rejected by the controller's check of the result (status
+    /// `non_finite`), as a real non-finite result would be.
+    NonFinite,
+    /// Every candidate's solve stops on its iteration limit short of a
+    /// usable point (status `max_iterations`).
+    IterationLimit,
+    /// Every candidate's solve stops on its time budget short of a usable
+    /// point (status `max_time`).
+    TimeLimit,
 }
 
 /// A candidate's window choice per intersection, in route order: the
@@ -572,12 +582,37 @@ impl Mpc {
                 res = solve_instance_with(&mut self.ws, inst, &retry, None);
             }
             iterations += res.iterations;
-            last_status = res.status.as_str().to_string();
+            match fault {
+                Some(Fault::NonFinite) => {
+                    res.objective = f64::NAN;
+                    for u in res.traj.u.iter_mut() {
+                        *u = [f64::NAN; 3];
+                    }
+                }
+                Some(Fault::IterationLimit) => res.status = crate::solver::Status::MaxIterations,
+                Some(Fault::TimeLimit) => res.status = crate::solver::Status::MaxTime,
+                Some(Fault::SolverFailure) | None => {}
+            }
+            // A solve whose objective or trajectory is not finite is never
+            // used, whatever its status says.
+            let finite = res.objective.is_finite()
+                && res.traj.u.iter().flatten().all(|v| v.is_finite())
+                && res.traj.x.iter().flatten().all(|v| v.is_finite());
+            last_status = if finite {
+                res.status.as_str().to_string()
+            } else {
+                "non_finite".to_string()
+            };
             // A feasible point is a usable plan even when the solver stopped
             // on its iteration budget (the budget of the secondary
             // candidates, or of a hard instance): rank it by its objective.
-            let usable = (res.status.is_success() || res.max_violation <= FEASIBILITY_TOL)
-                && fault.is_none();
+            // An injected iteration or time limit stops short of one.
+            let usable = finite
+                && (res.status.is_success() || res.max_violation <= FEASIBILITY_TOL)
+                && !matches!(
+                    fault,
+                    Some(Fault::SolverFailure | Fault::IterationLimit | Fault::TimeLimit)
+                );
             if let Some(obs) = self.observer.as_mut() {
                 obs.candidate(&CandidateRecord {
                     t_s,
@@ -603,9 +638,10 @@ impl Mpc {
                         result: res,
                     });
                 }
-            } else if least_bad
-                .as_ref()
-                .is_none_or(|b| res.max_violation < b.result.max_violation)
+            } else if finite
+                && least_bad
+                    .as_ref()
+                    .is_none_or(|b| res.max_violation < b.result.max_violation)
             {
                 least_bad = Some(Attempt {
                     candidate: cand,
@@ -652,7 +688,7 @@ impl Mpc {
                 });
                 let status = match fault {
                     Some(Fault::SolverFailure) => "injected_failure".to_string(),
-                    None => last_status,
+                    _ => last_status,
                 };
                 // Fallback 1: the previous plan shifted, if it still covers an interval.
                 let dt = c.dt_s;

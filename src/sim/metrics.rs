@@ -89,6 +89,21 @@ pub struct Summary {
     pub candidates_pruned: usize,
     /// Updates whose solves all failed.
     pub solver_failures: usize,
+    /// Failed updates (`solver_failures`) by the status of their last
+    /// solve: a non-finite result (NaN objective or trajectory).
+    pub failed_non_finite: usize,
+    /// … stopped on the iteration limit.
+    pub failed_max_iterations: usize,
+    /// … stopped on the time budget.
+    pub failed_max_time: usize,
+    /// … infeasible.
+    pub failed_infeasible: usize,
+    /// … numerical failure.
+    pub failed_numerical: usize,
+    /// … an injected failure (`SimOptions::faults`).
+    pub failed_injected: usize,
+    /// … any other status.
+    pub failed_other: usize,
     /// Updates that fell back (shifted plan or car-following law).
     pub fallbacks: usize,
     /// Updates that fell back to the shifted previous plan.
@@ -155,6 +170,16 @@ pub struct Summary {
     /// lead's trip, m/s² (positive).
     pub ego_mean_braking_mps2: f64,
 }
+
+/// The statuses of a failed update counted one by one in [`Summary`].
+const FAILURE_KINDS: [&str; 6] = [
+    "non_finite",
+    "max_iterations",
+    "max_time",
+    "infeasible",
+    "numerical_failure",
+    "injected_failure",
+];
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
     if sorted.is_empty() {
@@ -328,6 +353,12 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         .iter()
         .filter(|u| u.source == PlanSource::ShiftedPlan)
         .count();
+    let failed = |status: &str| {
+        res.updates
+            .iter()
+            .filter(|u| u.source != PlanSource::Mpc && u.status == status)
+            .count()
+    };
     let law = res
         .updates
         .iter()
@@ -390,6 +421,17 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
             .updates
             .iter()
             .filter(|u| u.source != PlanSource::Mpc)
+            .count(),
+        failed_non_finite: failed("non_finite"),
+        failed_max_iterations: failed("max_iterations"),
+        failed_max_time: failed("max_time"),
+        failed_infeasible: failed("infeasible"),
+        failed_numerical: failed("numerical_failure"),
+        failed_injected: failed("injected_failure"),
+        failed_other: res
+            .updates
+            .iter()
+            .filter(|u| u.source != PlanSource::Mpc && !FAILURE_KINDS.contains(&u.status.as_str()))
             .count(),
         fallbacks: shifted + law,
         fallbacks_shifted: shifted,
