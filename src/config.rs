@@ -465,13 +465,26 @@ pub struct ControllerSettings {
     pub jerk_max_mps3: f64,
     /// Maximum following distance d_max, m. Default 80.
     pub d_max_m: f64,
-    /// Minimum following distance d_min, m. Default 1.
+    /// Standstill gap d_min: the near band of car following keeps the
+    /// bumper gap ≥ d_min + h_min·v (soft, SPEC §4), so d_min is the gap
+    /// the car aims to keep when stopped behind the lead; also in the
+    /// terminal gap d_min + h_head·v. Also accepted as `standstill_gap_m`.
+    /// m, in [gap_hard_min_m, 20]. Default 1.
+    #[serde(alias = "standstill_gap_m")]
     pub d_min_m: f64,
-    /// Hard minimum bumper gap g_hard (SPEC §11), m. Default 0.5.
+    /// Hard minimum bumper gap g_hard (SPEC §11): a hard row of the OCP and
+    /// what the closed loop's gap guard keeps on the measured gap, m, in
+    /// [0, 10]. Default 0.5.
     pub gap_hard_min_m: f64,
-    /// Terminal time headway h_head, s. Default 2.5.
+    /// Terminal time headway h_head (the gap the terminal cost aims at is
+    /// d_min + h_head·v), s, in [h_min_s, 10]. Default 2.5.
     pub h_head_s: f64,
-    /// Safety time headway h_min, s. Default 0.5.
+    /// Minimum moving time gap h_min: the time-headway part of the near
+    /// band (soft), s, in [0, 5]. ISO 15622 asks ACC systems for a time gap
+    /// ≥ 0.8 s in steady state; the reference's 0.5 s is the default, and
+    /// every run reports the share of its moving time below h_min and below
+    /// 1 s. Also accepted as `min_time_gap_s`. Default 0.5.
+    #[serde(alias = "min_time_gap_s")]
     pub h_min_s: f64,
     /// Weights w1…w6 of the cost (SPEC §4).
     pub weights: Weights,
@@ -695,10 +708,10 @@ impl VehicleConfig {
             ("controller.torque_rate_max_nmps", c.torque_rate_max_nmps, 0.0, 1e6, false),
             ("controller.jerk_max_mps3", c.jerk_max_mps3, 0.0, 1000.0, true),
             ("controller.d_max_m", c.d_max_m, 0.0, 10_000.0, false),
-            ("controller.d_min_m", c.d_min_m, 0.0, 10_000.0, true),
-            ("controller.gap_hard_min_m", c.gap_hard_min_m, 0.0, 100.0, true),
-            ("controller.h_head_s", c.h_head_s, 0.0, 60.0, true),
-            ("controller.h_min_s", c.h_min_s, 0.0, 60.0, true),
+            ("controller.gap_hard_min_m", c.gap_hard_min_m, 0.0, 10.0, true),
+            ("controller.d_min_m", c.d_min_m, 0.0, 20.0, true),
+            ("controller.h_min_s", c.h_min_s, 0.0, 5.0, true),
+            ("controller.h_head_s", c.h_head_s, 0.0, 10.0, true),
             ("simulation.initial_gap_m", self.simulation.initial_gap_m, 0.0, 10_000.0, true),
         ];
         for (field, value, lo, hi, lo_in) in ranges {
@@ -746,6 +759,20 @@ impl VehicleConfig {
                 "controller.a_min_mps2",
                 c.a_min_mps2,
                 "a finite number < 0 and ≥ -20 (the plausible range of this parameter)",
+            ));
+        }
+        if c.d_min_m < c.gap_hard_min_m {
+            return Err(bad(
+                "controller.d_min_m",
+                c.d_min_m,
+                "a standstill gap ≥ controller.gap_hard_min_m (the hard minimum gap)",
+            ));
+        }
+        if c.h_head_s < c.h_min_s {
+            return Err(bad(
+                "controller.h_head_s",
+                c.h_head_s,
+                "a terminal time headway ≥ controller.h_min_s (the minimum moving time gap)",
             ));
         }
         if c.d_min_m >= c.d_max_m {

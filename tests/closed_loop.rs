@@ -338,12 +338,16 @@ fn hard_gap_repair_gives_the_least_violating_plan() {
 #[test]
 fn skipping_updates_while_the_safety_layer_brakes_gives_the_same_run() {
     // The lying prediction of the test above: the safety layer brakes and
-    // holds the brake behind the stopped lead for several updates.
+    // holds the brake behind the stopped lead for several updates. The gap
+    // guard is off: with it, the car slows early enough that the layer's
+    // episode is too short to span an update, and this test is about the
+    // skipping.
     let cfg = VehicleConfig::builtin().unwrap();
     let car = setup(&cfg);
     let plant = car.plant();
     let sc = queue_scenario();
     let mut opts = lying_prediction();
+    opts.gap_guard = false;
     let skipped = run(&car, &sc, &opts);
     opts.solve_during_safety = true;
     let solved = run(&car, &sc, &opts);
