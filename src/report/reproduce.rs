@@ -99,10 +99,10 @@ pub fn markdown(outcomes: &[RunOutcome], wall_s: f64, machine: &str) -> String {
         sum(&|o| o.summary.updates),
     );
     let _ = writeln!(md, "## Every run\n");
-    let _ = writeln!(md, "| scenario | period s | ego travel s | R_SOC % | saving % | R_m % | inst. % | Wh/km ego | Wh/km lead | min gap m | solve mean ms | max ms | fallbacks | safety |");
+    let _ = writeln!(md, "| scenario | period s | ego travel s | R_SOC % | saving % | R_m % | inst. % | Wh/km ego | Wh/km lead | min gap m | below 1 s headway % | solve mean ms | max ms | fallbacks | safety | guard steps |");
     let _ = writeln!(
         md,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     );
     let mut late = Vec::new();
     for o in &all {
@@ -116,10 +116,10 @@ pub fn markdown(outcomes: &[RunOutcome], wall_s: f64, machine: &str) -> String {
         }
         let _ = writeln!(
             md,
-            "| {} | {:.1} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1} | {:.2} | {:.2} | {:.1} | {} | {} |",
+            "| {} | {:.1} | {:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.1} | {:.2} | {:.1} | {:.2} | {:.1} | {} | {} | {} |",
             s.scenario, s.duration_s, s.travel_time_s, s.r_soc_pct, s.segment_saving_pct, s.r_m_pct, s.r_m_instantaneous_pct,
-            s.ego_wh_per_km, s.lead_wh_per_km, s.min_gap_m, 1e3 * s.solve_time_mean_s, 1e3 * s.solve_time_max_s,
-            s.fallbacks, s.safety_interventions
+            s.ego_wh_per_km, s.lead_wh_per_km, s.min_gap_m, s.time_headway_below_1s_pct, 1e3 * s.solve_time_mean_s, 1e3 * s.solve_time_max_s,
+            s.fallbacks, s.safety_interventions, s.guard_steps
         );
     }
     if !late.is_empty() {
@@ -254,10 +254,10 @@ pub fn noise_markdown(
             "Ideal V2X on the same scenario: R_SOC {r:.2} % (reference 18.65 %).\n"
         );
     }
-    let _ = writeln!(md, "| σ m/s² | μ m/s² | P_s s | runs | R_SOC mean % | std | p5 | p95 | min | max | ref. (one draw) | worst min gap m | hard-gap infeasible updates | fallbacks | safety | collisions | red |");
+    let _ = writeln!(md, "| σ m/s² | μ m/s² | P_s s | runs | R_SOC mean % | std | p5 | p95 | min | max | ref. (one draw) | worst min gap m | below 1 s headway % | hard-gap infeasible updates | fallbacks | safety | guard steps | collisions | red |");
     let _ = writeln!(
         md,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     );
     let groups = table.group_stats();
     for (cfg, reference) in reference_noise_configs() {
@@ -267,11 +267,11 @@ pub fn noise_markdown(
         let s = &g.r_soc;
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {:.2} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {:.2} | {:.1} | {} | {} | {} | {} | {} | {} |",
             cfg.sigma_mps2, cfg.mu_mps2, cfg.phase_s, s.n, s.mean, s.std, s.p5, s.p95, s.min, s.max,
             reference.map_or("—".to_string(), |r| format!("{r:.2} %")),
-            g.min_gap_m, g.hard_gap_infeasible_updates, g.fallbacks, g.safety_interventions,
-            g.collisions, g.red_crossings
+            g.min_gap_m, g.time_headway_below_1s_pct, g.hard_gap_infeasible_updates, g.fallbacks, g.safety_interventions,
+            g.guard_steps, g.collisions, g.red_crossings
         );
     }
     let _ = writeln!(md);

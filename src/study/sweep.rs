@@ -1107,6 +1107,11 @@ pub struct GroupStats {
     pub fallbacks: u64,
     /// Safety-layer interventions, summed.
     pub safety_interventions: u64,
+    /// Mean over the runs of the share of moving time below a 1 s time
+    /// headway, % (NaN for tables without the column).
+    pub time_headway_below_1s_pct: f64,
+    /// Steps whose speed the gap guard capped, summed.
+    pub guard_steps: u64,
 }
 
 /// Safety totals over a whole table.
@@ -1134,6 +1139,11 @@ pub struct SafetyTotals {
     pub safety_steps: u64,
     /// MPC updates skipped while the safety layer braked.
     pub updates_skipped_safety: u64,
+    /// Steps whose speed the gap guard capped.
+    pub guard_steps: u64,
+    /// Mean over the runs of the share of moving time below a 1 s time
+    /// headway, %.
+    pub time_headway_below_1s_pct: f64,
 }
 
 impl Table {
@@ -1149,6 +1159,13 @@ impl Table {
         rows.iter()
             .map(|&i| self.rows[i][c].as_f64())
             .fold(f64::INFINITY, f64::min)
+    }
+
+    fn mean(&self, rows: &[usize], name: &str) -> f64 {
+        let Some(c) = self.col(name) else {
+            return f64::NAN;
+        };
+        rows.iter().map(|&i| self.rows[i][c].as_f64()).sum::<f64>() / rows.len().max(1) as f64
     }
 
     fn text(&self, row: usize, name: &str) -> String {
@@ -1201,6 +1218,8 @@ impl Table {
                 hard_gap_infeasible_updates: self.sum(&rows, "hard_gap_infeasible_updates"),
                 fallbacks: self.sum(&rows, "fallbacks"),
                 safety_interventions: self.sum(&rows, "safety_interventions"),
+                time_headway_below_1s_pct: self.mean(&rows, "time_headway_below_1s_pct"),
+                guard_steps: self.sum(&rows, "guard_steps"),
             })
             .collect()
     }
@@ -1220,6 +1239,8 @@ impl Table {
             safety_interventions: self.sum(&all, "safety_interventions"),
             safety_steps: self.sum(&all, "safety_steps"),
             updates_skipped_safety: self.sum(&all, "updates_skipped_safety"),
+            guard_steps: self.sum(&all, "guard_steps"),
+            time_headway_below_1s_pct: self.mean(&all, "time_headway_below_1s_pct"),
         }
     }
 }
@@ -1393,18 +1414,18 @@ pub fn markdown(table: &Table, title: &str) -> String {
     use std::fmt::Write as _;
     let mut md = String::new();
     let _ = writeln!(md, "# {title}\n");
-    let _ = writeln!(md, "| scenario | noise | σ m/s² | μ m/s² | P_s s | runs | R_SOC mean % | std | p5 | p95 | min gap m | hard-gap infeasible updates | fallbacks | safety | collisions | red |");
+    let _ = writeln!(md, "| scenario | noise | σ m/s² | μ m/s² | P_s s | runs | R_SOC mean % | std | p5 | p95 | min gap m | below 1 s headway % | hard-gap infeasible updates | fallbacks | safety | guard steps | collisions | red |");
     let _ = writeln!(
         md,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     );
     for g in table.group_stats() {
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {} | {} | {} | {} | {} | {} |",
             g.scenario, g.noise, g.sigma_mps2, g.mu_mps2, g.phase_s, g.r_soc.n, g.r_soc.mean, g.r_soc.std,
-            g.r_soc.p5, g.r_soc.p95, g.min_gap_m, g.hard_gap_infeasible_updates, g.fallbacks,
-            g.safety_interventions, g.collisions, g.red_crossings
+            g.r_soc.p5, g.r_soc.p95, g.min_gap_m, g.time_headway_below_1s_pct, g.hard_gap_infeasible_updates, g.fallbacks,
+            g.safety_interventions, g.guard_steps, g.collisions, g.red_crossings
         );
     }
     md.push('\n');
@@ -1418,7 +1439,9 @@ pub fn safety_markdown(s: &SafetyTotals) -> String {
         "Safety across all {} runs: {} collisions, {} red-light crossings, worst minimum gap {:.2} m; \
          {} of {} updates had a prediction that made the hard gap infeasible; {} fallbacks \
          ({} to the car-following law); {} safety-layer interventions ({} steps; {} scheduled \
-         updates skipped while the brake held, their plans would not have been applied).\n",
+         updates skipped while the brake held, their plans would not have been applied); \
+         {} steps capped by the gap guard; {:.1} % of the moving time below a 1 s time headway \
+         (mean over the runs).\n",
         s.runs,
         s.collisions,
         s.red_crossings,
@@ -1429,7 +1452,9 @@ pub fn safety_markdown(s: &SafetyTotals) -> String {
         s.fallbacks_car_following,
         s.safety_interventions,
         s.safety_steps,
-        s.updates_skipped_safety
+        s.updates_skipped_safety,
+        s.guard_steps,
+        s.time_headway_below_1s_pct
     )
 }
 
