@@ -49,6 +49,12 @@ pub struct Summary {
     pub min_gap_m: f64,
     /// Smallest time headway gap/v over steps with v > 1 m/s, s.
     pub min_time_headway_s: f64,
+    /// Share of the moving time (steps with v > 1 m/s) spent below a 1 s
+    /// time headway gap/v, % (0 when the ego never moved).
+    pub time_headway_below_1s_pct: f64,
+    /// Share of the moving time below the preset's minimum time gap
+    /// `controller.h_min_s` (ISO 15622 asks ACC systems for ≥ 0.8 s), %.
+    pub time_headway_below_min_pct: f64,
     /// Smallest time to collision gap/(v_e − v_l) when closing, s.
     pub min_ttc_s: f64,
     /// Collisions (episodes of gap ≤ 0).
@@ -83,6 +89,21 @@ pub struct Summary {
     pub candidates_pruned: usize,
     /// Updates whose solves all failed.
     pub solver_failures: usize,
+    /// Failed updates (`solver_failures`) by the status of their last
+    /// solve: a non-finite result (NaN objective or trajectory).
+    pub failed_non_finite: usize,
+    /// … stopped on the iteration limit.
+    pub failed_max_iterations: usize,
+    /// … stopped on the time budget.
+    pub failed_max_time: usize,
+    /// … infeasible.
+    pub failed_infeasible: usize,
+    /// … numerical failure.
+    pub failed_numerical: usize,
+    /// … an injected failure (`SimOptions::faults`).
+    pub failed_injected: usize,
+    /// … any other status.
+    pub failed_other: usize,
     /// Updates that fell back (shifted plan or car-following law).
     pub fallbacks: usize,
     /// Updates that fell back to the shifted previous plan.
@@ -93,6 +114,20 @@ pub struct Summary {
     pub safety_interventions: usize,
     /// Safety-layer steps.
     pub safety_steps: usize,
+    /// Steps whose speed the gap guard capped (`sim::GapGuard`).
+    pub guard_steps: usize,
+    /// Safety steps forced by the gap guard (included in `safety_steps`).
+    pub guard_emergency_steps: usize,
+    /// Steps whose planned motor torque the torque-rate limit could not
+    /// deliver in full (`sim::allocation`).
+    pub rate_limited_steps: usize,
+    /// Largest traction torque the rate limit left undelivered at a step,
+    /// N·m (missing braking torque is made up by the friction brake).
+    pub traction_shortfall_max_nm: f64,
+    /// Largest change of a motor's applied torque from one step to the
+    /// next outside safety interventions, N·m (the limit is
+    /// `torque_rate_max_nmps · dt`).
+    pub torque_step_max_nm: f64,
     /// MPC updates skipped while the safety layer braked (not in `updates`).
     pub updates_skipped_safety: usize,
     /// Steps whose inputs the plant clamped.
@@ -135,6 +170,16 @@ pub struct Summary {
     /// lead's trip, m/s² (positive).
     pub ego_mean_braking_mps2: f64,
 }
+
+/// The statuses of a failed update counted one by one in [`Summary`].
+const FAILURE_KINDS: [&str; 6] = [
+    "non_finite",
+    "max_iterations",
+    "max_time",
+    "infeasible",
+    "numerical_failure",
+    "injected_failure",
+];
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
     if sorted.is_empty() {
@@ -229,14 +274,28 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
     // Safety and comfort.
     let mut min_gap = f64::INFINITY;
     let mut min_th = f64::INFINITY;
+    let (mut moving, mut below_1s, mut below_min) = (0usize, 0usize, 0usize);
     let mut min_ttc = f64::INFINITY;
     let mut collisions = 0;
     let mut overlapping = false;
     let (mut jerk_sq, mut jerk_max, mut n_jerk, mut a_max) = (0.0, 0.0f64, 0usize, 0.0f64);
+    let torque_step_max = steps
+        .windows(2)
+        .filter(|w| !w[0].safety && !w[1].safety)
+        .map(|w| {
+            (w[1].t_front_nm - w[0].t_front_nm)
+                .abs()
+                .max((w[1].t_rear_nm - w[0].t_rear_nm).abs())
+        })
+        .fold(0.0, f64::max);
     for (i, s) in steps.iter().enumerate() {
         min_gap = min_gap.min(s.gap_m);
         if s.ego_v_mps > 1.0 {
-            min_th = min_th.min(s.gap_m / s.ego_v_mps);
+            let th = s.gap_m / s.ego_v_mps;
+            min_th = min_th.min(th);
+            moving += 1;
+            below_1s += usize::from(th < 1.0);
+            below_min += usize::from(th < cfg.controller.h_min_s);
         }
         let closing = s.ego_v_mps - s.lead_v_mps;
         if closing > 1e-3 {
@@ -294,6 +353,12 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         .iter()
         .filter(|u| u.source == PlanSource::ShiftedPlan)
         .count();
+    let failed = |status: &str| {
+        res.updates
+            .iter()
+            .filter(|u| u.source != PlanSource::Mpc && u.status == status)
+            .count()
+    };
     let law = res
         .updates
         .iter()
@@ -322,6 +387,16 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         travel_time_s: t_out - t_in.unwrap_or(0.0),
         min_gap_m: min_gap,
         min_time_headway_s: min_th,
+        time_headway_below_1s_pct: if moving > 0 {
+            100.0 * below_1s as f64 / moving as f64
+        } else {
+            0.0
+        },
+        time_headway_below_min_pct: if moving > 0 {
+            100.0 * below_min as f64 / moving as f64
+        } else {
+            0.0
+        },
         min_ttc_s: min_ttc,
         collisions,
         red_crossings: red,
@@ -347,11 +422,27 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
             .iter()
             .filter(|u| u.source != PlanSource::Mpc)
             .count(),
+        failed_non_finite: failed("non_finite"),
+        failed_max_iterations: failed("max_iterations"),
+        failed_max_time: failed("max_time"),
+        failed_infeasible: failed("infeasible"),
+        failed_numerical: failed("numerical_failure"),
+        failed_injected: failed("injected_failure"),
+        failed_other: res
+            .updates
+            .iter()
+            .filter(|u| u.source != PlanSource::Mpc && !FAILURE_KINDS.contains(&u.status.as_str()))
+            .count(),
         fallbacks: shifted + law,
         fallbacks_shifted: shifted,
         fallbacks_car_following: law,
         safety_interventions: res.safety_events,
         safety_steps: res.safety_steps,
+        guard_steps: res.guard_steps,
+        guard_emergency_steps: res.guard_emergency_steps,
+        rate_limited_steps: res.rate_limited_steps,
+        traction_shortfall_max_nm: res.traction_shortfall_max_nm,
+        torque_step_max_nm: torque_step_max,
         updates_skipped_safety: res.updates_skipped_safety,
         clamped_steps: res.clamped_steps,
         signals_extrapolated: res.extrapolated_signals.len(),

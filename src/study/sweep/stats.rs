@@ -31,6 +31,11 @@ pub struct GroupStats {
     pub fallbacks: u64,
     /// Safety-layer interventions, summed.
     pub safety_interventions: u64,
+    /// Mean over the runs of the share of moving time below a 1 s time
+    /// headway, % (NaN for tables without the column).
+    pub time_headway_below_1s_pct: f64,
+    /// Steps whose speed the gap guard capped, summed.
+    pub guard_steps: u64,
 }
 
 /// Safety totals over a whole table.
@@ -58,6 +63,11 @@ pub struct SafetyTotals {
     pub safety_steps: u64,
     /// MPC updates skipped while the safety layer braked.
     pub updates_skipped_safety: u64,
+    /// Steps whose speed the gap guard capped.
+    pub guard_steps: u64,
+    /// Mean over the runs of the share of moving time below a 1 s time
+    /// headway, %.
+    pub time_headway_below_1s_pct: f64,
 }
 
 impl Table {
@@ -73,6 +83,13 @@ impl Table {
         rows.iter()
             .map(|&i| self.rows[i][c].as_f64())
             .fold(f64::INFINITY, f64::min)
+    }
+
+    fn mean(&self, rows: &[usize], name: &str) -> f64 {
+        let Some(c) = self.col(name) else {
+            return f64::NAN;
+        };
+        rows.iter().map(|&i| self.rows[i][c].as_f64()).sum::<f64>() / rows.len().max(1) as f64
     }
 
     fn text(&self, row: usize, name: &str) -> String {
@@ -125,6 +142,8 @@ impl Table {
                 hard_gap_infeasible_updates: self.sum(&rows, "hard_gap_infeasible_updates"),
                 fallbacks: self.sum(&rows, "fallbacks"),
                 safety_interventions: self.sum(&rows, "safety_interventions"),
+                time_headway_below_1s_pct: self.mean(&rows, "time_headway_below_1s_pct"),
+                guard_steps: self.sum(&rows, "guard_steps"),
             })
             .collect()
     }
@@ -144,6 +163,8 @@ impl Table {
             safety_interventions: self.sum(&all, "safety_interventions"),
             safety_steps: self.sum(&all, "safety_steps"),
             updates_skipped_safety: self.sum(&all, "updates_skipped_safety"),
+            guard_steps: self.sum(&all, "guard_steps"),
+            time_headway_below_1s_pct: self.mean(&all, "time_headway_below_1s_pct"),
         }
     }
 }
