@@ -5,7 +5,7 @@ use super::allocation::allocate;
 use super::{safety_triggered, Crossing, GapGuard, SimOptions, SimResult, SplitMode, StepRecord};
 use crate::car::Car;
 use crate::controller::Controller;
-use crate::models::{Plant, PlantInput, PlantState};
+use crate::models::{Plant, PlantInput, PlantState, PlantStep};
 use crate::mpc::fallback::car_following_input;
 use crate::mpc::prediction::{lead_state, Prediction};
 use crate::mpc::{Measured, Mpc, Plan, PlanSource};
@@ -81,12 +81,13 @@ struct SafetyState {
     skipped: Option<(f64, Measured, usize)>,
 }
 
-/// What the gap guard made of a step's input.
+/// What the gap guard made of a step's input; the plant step of the input
+/// the guard let through, which the loop then takes.
 enum Guarded {
     /// The input keeps the guard's invariant.
-    Pass,
+    Pass(PlantStep),
     /// The input with the speed capped (motor torque cut, friction brake).
-    Capped(PlantInput),
+    Capped(PlantInput, PlantStep),
     /// Even braking at the emergency deceleration is refused: a safety
     /// intervention.
     Emergency,
@@ -317,9 +318,10 @@ impl ClosedLoop {
         let g = self.gap_guard();
         let plant = self.car.plant();
         let (x, dt) = (&self.x, self.schedule.dt);
-        let v_next = plant.step(x, u, grade, dt).next.v_mps;
+        let step = plant.step(x, u, grade, dt);
+        let v_next = step.next.v_mps;
         if g.allows(gap, x.v_mps, v_next, v_lead, a_lead) {
-            return Guarded::Pass;
+            return Guarded::Pass(step);
         }
         let v_floor = (x.v_mps - g.ego_decel_mps2 * dt).max(0.0);
         let Some(v_ok) = g.max_next_speed(gap, x.v_mps, v_lead, a_lead, v_floor, v_next) else {
@@ -348,9 +350,9 @@ impl ClosedLoop {
             }
         }
         w.brake_n += force.max(0.0);
-        let v_capped = plant.step(x, &w, grade, dt).next.v_mps;
-        if g.allows(gap, x.v_mps, v_capped, v_lead, a_lead) {
-            Guarded::Capped(w)
+        let capped = plant.step(x, &w, grade, dt);
+        if g.allows(gap, x.v_mps, capped.next.v_mps, v_lead, a_lead) {
+            Guarded::Capped(w, capped)
         } else {
             Guarded::Emergency
         }
@@ -425,11 +427,14 @@ impl ClosedLoop {
         let mut u = alloc.input;
         let grade = self.scenario.grade_at(x.d_m);
         let mut guarded = false;
+        // The plant step of `u` when the guard already took it.
+        let mut stepped = None;
         if self.opts.safety && self.opts.gap_guard && !safety {
             match self.guard(&u, gap, lead.v, lead.a, grade, alloc.floor_nm) {
-                Guarded::Pass => {}
-                Guarded::Capped(w) => {
+                Guarded::Pass(r) => stepped = Some(r),
+                Guarded::Capped(w, r) => {
                     u = w;
+                    stepped = Some(r);
                     guarded = true;
                     self.result.guard_steps += 1;
                 }
@@ -465,7 +470,10 @@ impl ClosedLoop {
                 .traction_shortfall_max_nm
                 .max(alloc.shortfall_nm);
         }
-        let r = plant.step(&x, &u, grade, dt);
+        let r = match stepped {
+            Some(r) if !safety => r,
+            _ => plant.step(&x, &u, grade, dt),
+        };
         if r.clamped {
             self.result.clamped_steps += 1;
         }
