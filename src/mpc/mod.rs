@@ -606,13 +606,10 @@ impl Mpc {
             // A feasible point is a usable plan even when the solver stopped
             // on its iteration budget (the budget of the secondary
             // candidates, or of a hard instance): rank it by its objective.
-            // An injected iteration or time limit stops short of one.
+            // An injected fault never gives one.
             let usable = finite
                 && (res.status.is_success() || res.max_violation <= FEASIBILITY_TOL)
-                && !matches!(
-                    fault,
-                    Some(Fault::SolverFailure | Fault::IterationLimit | Fault::TimeLimit)
-                );
+                && fault.is_none();
             if let Some(obs) = self.observer.as_mut() {
                 obs.candidate(&CandidateRecord {
                     t_s,
