@@ -41,7 +41,7 @@ use crate::config::VehicleConfig;
 use crate::controller::Controller;
 use crate::models::{Plant, PlantInput, PlantState};
 use crate::mpc::build::Measured;
-use crate::mpc::fallback::car_following_input;
+use crate::mpc::fallback::car_following_input_towards;
 use crate::mpc::prediction::Prediction;
 use crate::mpc::{Mpc, MpcOptions, Plan, PlanSource, UpdateRecord};
 use crate::scenario::{LeadSample, Metadata, RouteProfile, Scenario, Signal, SignalState};
@@ -1253,14 +1253,14 @@ fn run_loop(
                     } else {
                         (car.x.d_m + 1e4, c.v_max_mps)
                     };
-                    // the law aims at the preset's top speed: here, at the
-                    // lane's limit (clamped to it)
-                    let mut law = cfg.clone();
-                    law.controller.v_max_mps = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
+                    // the law aims at the lane's limit (at most the
+                    // preset's top speed)
+                    let v_desired = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
                     (
                         PlanSource::CarFollowing,
-                        car_following_input(
-                            &law,
+                        car_following_input_towards(
+                            cfg,
+                            v_desired,
                             plant,
                             &car.sc.road(),
                             t,

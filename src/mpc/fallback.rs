@@ -7,14 +7,27 @@ use crate::config::VehicleConfig;
 use crate::models::{Plant, PlantInput};
 use crate::scenario::{Road, SignalState};
 
-/// Acceleration of the car-following law, m/s².
+/// Acceleration of the car-following law, m/s², aiming at the preset's top
+/// speed `controller.v_max_mps`.
 ///
 /// `gap_m` is the bumper gap to the lead, `v_mps` the ego's and
 /// `v_lead_mps` the lead's speed.
 pub fn idm_accel(cfg: &VehicleConfig, v_mps: f64, gap_m: f64, v_lead_mps: f64) -> f64 {
+    idm_accel_towards(cfg, cfg.controller.v_max_mps, v_mps, gap_m, v_lead_mps)
+}
+
+/// [`idm_accel`] aiming at the desired speed `v_desired_mps` (m/s), e.g. a
+/// lane's limit below the preset's top speed.
+pub fn idm_accel_towards(
+    cfg: &VehicleConfig,
+    v_desired_mps: f64,
+    v_mps: f64,
+    gap_m: f64,
+    v_lead_mps: f64,
+) -> f64 {
     let c = &cfg.controller;
     let (a, b) = (c.a_max_mps2.min(1.5), 2.0);
-    let v0 = c.v_max_mps.max(0.1);
+    let v0 = v_desired_mps.max(0.1);
     let s0 = c.d_min_m + c.gap_hard_min_m + 1.0;
     let t_head = 1.5;
     let s_star =
@@ -25,7 +38,8 @@ pub fn idm_accel(cfg: &VehicleConfig, v_mps: f64, gap_m: f64, v_lead_mps: f64) -
 
 /// Inputs of the car-following law at time `t_s` for the ego at `d_m`
 /// (front bumper) with speed `v_mps`, behind a lead whose rear bumper is at
-/// `lead_rear_m` moving at `v_lead_mps`; the split is the 1:1 rule.
+/// `lead_rear_m` moving at `v_lead_mps`, aiming at the preset's top speed;
+/// the split is the 1:1 rule.
 #[allow(clippy::too_many_arguments)]
 pub fn car_following_input(
     cfg: &VehicleConfig,
@@ -37,7 +51,35 @@ pub fn car_following_input(
     lead_rear_m: f64,
     v_lead_mps: f64,
 ) -> PlantInput {
-    let mut a = idm_accel(cfg, v_mps, lead_rear_m - d_m, v_lead_mps);
+    let v_desired = cfg.controller.v_max_mps;
+    car_following_input_towards(
+        cfg,
+        v_desired,
+        plant,
+        road,
+        t_s,
+        d_m,
+        v_mps,
+        lead_rear_m,
+        v_lead_mps,
+    )
+}
+
+/// [`car_following_input`] aiming at the desired speed `v_desired_mps`
+/// (m/s), e.g. a lane's limit below the preset's top speed.
+#[allow(clippy::too_many_arguments)]
+pub fn car_following_input_towards(
+    cfg: &VehicleConfig,
+    v_desired_mps: f64,
+    plant: &Plant,
+    road: &Road,
+    t_s: f64,
+    d_m: f64,
+    v_mps: f64,
+    lead_rear_m: f64,
+    v_lead_mps: f64,
+) -> PlantInput {
+    let mut a = idm_accel_towards(cfg, v_desired_mps, v_mps, lead_rear_m - d_m, v_lead_mps);
     // A stop line ahead that is not green, and that the car can still stop
     // before at the controller's deceleration bound, acts as a stopped car.
     let decel = -cfg.controller.a_min_mps2;
@@ -47,8 +89,9 @@ pub fn car_following_input(
             continue;
         }
         if s.state_at(t_s) != SignalState::Green && v_mps * v_mps / (2.0 * decel) <= dist {
-            a = a.min(idm_accel(
+            a = a.min(idm_accel_towards(
                 cfg,
+                v_desired_mps,
                 v_mps,
                 dist + cfg.controller.d_min_m + cfg.controller.gap_hard_min_m,
                 0.0,
