@@ -117,10 +117,9 @@ fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
 /// turns green for the ego's link at 57 s, predicted (its programmed 42 s)
 /// to last to 99 s; the update at 57 s plans to cross in it; at 58 s the
 /// detectors' gap says it ends at 62 s (red from 65 s to 74 s). Every
-/// update from 58 s on is made to fail. Before the fix the shifted plan
-/// drove the car to 25 m before J2 at 13.8 m/s, where the car-following
-/// law could not stop at 3 m/s² any more, ignored the light and ran the
-/// red at 73.8 s.
+/// update from 58 s on is made to fail. Unchecked, the shifted plan drives
+/// the car to 25 m before J2 at 13.8 m/s, where the car-following law can
+/// no longer stop at 3 m/s², ignores the light and runs the red.
 #[test]
 fn failing_updates_through_an_actuated_light_that_gaps_out_never_cross_on_red() {
     let dir = tempfile::tempdir().unwrap();
