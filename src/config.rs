@@ -658,9 +658,15 @@ impl VehicleConfig {
 
     /// Check every field's domain; the error names the field.
     pub fn validate(&self, path: &Path) -> Result<(), ConfigError> {
+        // A field that also takes a descriptive name is named both ways, so
+        // a file that used the alias finds what it wrote.
         let bad = |field: &str, value: f64, expected: &str| ConfigError::Invalid {
             path: path.to_path_buf(),
-            field: field.into(),
+            field: match field {
+                "controller.d_min_m" => "controller.d_min_m (alias standstill_gap_m)".into(),
+                "controller.h_min_s" => "controller.h_min_s (alias min_time_gap_s)".into(),
+                _ => field.into(),
+            },
             value: crate::error::show_f64(value),
             expected: expected.into(),
         };

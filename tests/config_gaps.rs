@@ -25,6 +25,8 @@ fn implausible_gaps_are_refused_by_name() {
         ("[controller]\nd_min_m = 50.0\n", "controller.d_min_m"),
         ("[controller]\nh_min_s = 6.0\n", "controller.h_min_s"),
         ("[controller]\nh_min_s = -0.1\n", "controller.h_min_s"),
+        ("[controller]\nstandstill_gap_m = 0.2\n", "standstill_gap_m"),
+        ("[controller]\nmin_time_gap_s = 6.0\n", "min_time_gap_s"),
         ("[controller]\nh_min_s = 3.0\n", "controller.h_head_s"),
         (
             "[controller]\ngap_hard_min_m = 20.0\n",

@@ -106,9 +106,7 @@ impl GapGuard {
         // (its measured acceleration then is −bl).
         gap_next >= self.gap_hard_m && self.is_safe(gap_next, v_ego_next, v_lead_next, -bl)
     }
-}
 
-impl GapGuard {
     /// The highest speed after the step in `[v_floor, v_cap]` (m/s) that
     /// [`GapGuard::allows`] (it is monotone in that speed: a slower ego is
     /// never less safe), found by bisection to 1e-9 m/s and rounded down;

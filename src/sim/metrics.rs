@@ -171,16 +171,6 @@ pub struct Summary {
     pub ego_mean_braking_mps2: f64,
 }
 
-/// The statuses of a failed update counted one by one in [`Summary`].
-const FAILURE_KINDS: [&str; 6] = [
-    "non_finite",
-    "max_iterations",
-    "max_time",
-    "infeasible",
-    "numerical_failure",
-    "injected_failure",
-];
-
 fn percentile(sorted: &[f64], q: f64) -> f64 {
     if sorted.is_empty() {
         return 0.0;
@@ -359,6 +349,17 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
             .filter(|u| u.source != PlanSource::Mpc && u.status == status)
             .count()
     };
+    let solver_failures = res
+        .updates
+        .iter()
+        .filter(|u| u.source != PlanSource::Mpc)
+        .count();
+    let failed_non_finite = failed("non_finite");
+    let failed_max_iterations = failed("max_iterations");
+    let failed_max_time = failed("max_time");
+    let failed_infeasible = failed("infeasible");
+    let failed_numerical = failed("numerical_failure");
+    let failed_injected = failed("injected_failure");
     let law = res
         .updates
         .iter()
@@ -417,22 +418,21 @@ pub fn summarize(cfg: &VehicleConfig, plant: &Plant, sc: &Scenario, res: &SimRes
         iterations_max: res.updates.iter().map(|u| u.iterations).max().unwrap_or(0),
         candidates_mean: res.updates.iter().map(|u| u.candidates as f64).sum::<f64>() / nu,
         candidates_pruned: res.updates.iter().map(|u| u.pruned).sum(),
-        solver_failures: res
-            .updates
-            .iter()
-            .filter(|u| u.source != PlanSource::Mpc)
-            .count(),
-        failed_non_finite: failed("non_finite"),
-        failed_max_iterations: failed("max_iterations"),
-        failed_max_time: failed("max_time"),
-        failed_infeasible: failed("infeasible"),
-        failed_numerical: failed("numerical_failure"),
-        failed_injected: failed("injected_failure"),
-        failed_other: res
-            .updates
-            .iter()
-            .filter(|u| u.source != PlanSource::Mpc && !FAILURE_KINDS.contains(&u.status.as_str()))
-            .count(),
+        solver_failures,
+        failed_non_finite,
+        failed_max_iterations,
+        failed_max_time,
+        failed_infeasible,
+        failed_numerical,
+        failed_injected,
+        // Every failed update has one status: what the named counts leave.
+        failed_other: solver_failures
+            - (failed_non_finite
+                + failed_max_iterations
+                + failed_max_time
+                + failed_infeasible
+                + failed_numerical
+                + failed_injected),
         fallbacks: shifted + law,
         fallbacks_shifted: shifted,
         fallbacks_car_following: law,
