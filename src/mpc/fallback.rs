@@ -38,8 +38,9 @@ pub fn idm_accel_towards(
 
 /// Inputs of the car-following law at time `t_s` for the ego at `d_m`
 /// (front bumper) with speed `v_mps`, behind a lead whose rear bumper is at
-/// `lead_rear_m` moving at `v_lead_mps`, aiming at the preset's top speed;
-/// the split is the 1:1 rule.
+/// `lead_rear_m` moving at `v_lead_mps`, aiming at the lower of the
+/// preset's top speed and the road's speed limit at `d_m` (the bound the
+/// MPC plans under); the split is the 1:1 rule.
 #[allow(clippy::too_many_arguments)]
 pub fn car_following_input(
     cfg: &VehicleConfig,
@@ -51,7 +52,7 @@ pub fn car_following_input(
     lead_rear_m: f64,
     v_lead_mps: f64,
 ) -> PlantInput {
-    let v_desired = cfg.controller.v_max_mps;
+    let v_desired = cfg.controller.v_max_mps.min(road.speed_limit_at(d_m));
     car_following_input_towards(
         cfg,
         v_desired,
@@ -123,3 +124,54 @@ pub fn car_following_input_towards(
 /// Below this speed the car-following law brakes with the friction brake
 /// only, m/s.
 pub const STANDSTILL_BRAKE_MPS: f64 = 1.0;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::car::Car;
+    use crate::scenario::RouteProfile;
+
+    /// Net longitudinal acceleration, m/s², an input gives the car at
+    /// `v_mps` on a flat road, from the plant's own step.
+    fn accel_of(car: &Car, u: &PlantInput, v_mps: f64) -> f64 {
+        let x = crate::models::PlantState {
+            t_s: 0.0,
+            d_m: 0.0,
+            v_mps,
+            soc: 0.8,
+            temp_c: 25.0,
+        };
+        let dt = 0.1;
+        (car.plant().step(&x, u, 0.0, dt).next.v_mps - v_mps) / dt
+    }
+
+    #[test]
+    fn the_law_aims_at_the_roads_limit_where_it_is_below_the_top_speed() {
+        let car = Car::defaults().unwrap();
+        let cfg = car.config();
+        let limit = 10.0;
+        assert!(cfg.controller.v_max_mps > limit + 5.0);
+        let road = Road {
+            speed_limit: RouteProfile::constant(limit),
+            ..Road::default()
+        };
+        // Free road (lead 10 km ahead at the same speed), at the limit: the
+        // law must not accelerate past it ...
+        let at_limit = car_following_input(cfg, car.plant(), &road, 0.0, 0.0, limit, 1e4, limit);
+        assert!(accel_of(&car, &at_limit, limit) <= 1e-9);
+        // ... and below it still speeds up towards it.
+        let below = car_following_input(cfg, car.plant(), &road, 0.0, 0.0, 5.0, 1e4, 5.0);
+        assert!(accel_of(&car, &below, 5.0) > 0.1);
+        // Where the road allows more than the preset, the preset's top speed
+        // is the aim.
+        let fast = Road {
+            speed_limit: RouteProfile::constant(100.0),
+            ..Road::default()
+        };
+        let v = cfg.controller.v_max_mps;
+        let at_top = car_following_input(cfg, car.plant(), &fast, 0.0, 0.0, v, 1e4, v);
+        assert!(accel_of(&car, &at_top, v) <= 1e-9);
+        let under_top = car_following_input(cfg, car.plant(), &fast, 0.0, 0.0, limit, 1e4, limit);
+        assert!(accel_of(&car, &under_top, limit) > 0.1);
+    }
+}
