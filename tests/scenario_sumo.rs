@@ -529,3 +529,105 @@ fn large_fcd_streams_in_seconds() {
     assert!(size > 400_000_000, "{size}");
     assert!(secs < 20.0, "{secs} s");
 }
+
+// ---- the road ahead of a vehicle (`Network::ahead`, used by `cosim`) ----
+
+/// The co-simulation's small network (tools/cosim/make_test_net.py).
+fn small_net() -> sumo::Network {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/cosim/small.net.xml");
+    sumo::Network::read(&p).unwrap()
+}
+
+/// (speed m/s, length m, shape points (x, y, z)) of a lane, read from the
+/// network's text independently of the importer.
+fn lane_attrs(id: &str) -> (f64, f64, Vec<[f64; 3]>) {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/cosim/small.net.xml");
+    let text = std::fs::read_to_string(p).unwrap();
+    let at = text.find(&format!("<lane id=\"{id}\"")).unwrap();
+    let el = &text[at..at + text[at..].find("/>").unwrap()];
+    let get = |k: &str| {
+        let i = el.find(&format!(" {k}=\"")).unwrap() + k.len() + 3;
+        el[i..i + el[i..].find('"').unwrap()].to_string()
+    };
+    let pts = get("shape")
+        .split_whitespace()
+        .map(|p| {
+            let c: Vec<f64> = p.split(',').map(|x| x.parse().unwrap()).collect();
+            [c[0], c[1], c.get(2).copied().unwrap_or(0.0)]
+        })
+        .collect();
+    (
+        get("speed").parse().unwrap(),
+        get("length").parse().unwrap(),
+        pts,
+    )
+}
+
+#[test]
+fn the_road_ahead_of_a_right_turn_has_the_junctions_lower_speed_where_the_car_reaches_it() {
+    let net = small_net();
+    let (v_in, l_in, _) = lane_attrs("W_J1_0");
+    let (v_turn, l_turn, _) = lane_attrs(":J1_4_0");
+    let (v_out, l_out, _) = lane_attrs("J1_S1_0");
+    assert!(v_turn < v_in && v_turn < v_out);
+    let a = net
+        .ahead("W_J1_0", 100.0, &["J1_S1".into()], 5000.0)
+        .unwrap();
+    let rest = l_in - 100.0;
+    let want = [(0.0, v_in), (rest, v_turn), (rest + l_turn, v_out)];
+    assert_eq!(a.speed_mps.len(), want.len(), "{:?}", a.speed_mps);
+    for (got, want) in a.speed_mps.iter().zip(want) {
+        assert!(
+            (got.0 - want.0).abs() < 1e-9 && got.1 == want.1,
+            "{got:?} vs {want:?}"
+        );
+    }
+    assert!((a.covered_m - (rest + l_turn + l_out)).abs() < 1e-9);
+    // From the left lane the car changes to the right one first: the
+    // change covers no distance.
+    let b = net
+        .ahead("W_J1_1", 100.0, &["J1_S1".into()], 5000.0)
+        .unwrap();
+    assert!((b.covered_m - a.covered_m).abs() < 1e-9, "{b:?}");
+}
+
+#[test]
+fn the_grade_ahead_climbs_what_the_lanes_shapes_climb() {
+    let net = small_net();
+    let a = net.ahead("W_J1_0", 0.0, &["J1_J2".into()], 5000.0).unwrap();
+    let (_, l_in, p_in) = lane_attrs("W_J1_0");
+    let (_, l_x, _) = lane_attrs(":J1_5_0");
+    let (_, l_out, p_out) = lane_attrs("J1_J2_0");
+    assert!((a.covered_m - (l_in + l_x + l_out)).abs() < 1e-9);
+    // Σ sin(grade)·length over the pieces is the climb from the first
+    // shape point to the last (lane lengths are 3-D lengths here).
+    let mut climb = 0.0;
+    for (i, &(from, g)) in a.grade_rad.iter().enumerate() {
+        let to = a.grade_rad.get(i + 1).map_or(a.covered_m, |p| p.0);
+        assert!(to >= from);
+        climb += (to - from) * g.sin();
+    }
+    let dz = p_out.last().unwrap()[2] - p_in[0][2];
+    assert!(dz.abs() > 1.0, "the fixture has a crest: {dz}");
+    assert!(
+        (climb - dz).abs() < 0.02 * dz.abs(),
+        "climb {climb} m, shapes {dz} m"
+    );
+    // the crest: uphill on the way in, downhill after it
+    assert!(a.grade_rad[0].1 > 0.0 && a.grade_rad.last().unwrap().1 < 0.0);
+}
+
+#[test]
+fn the_road_ahead_stops_where_the_route_cannot_be_followed() {
+    let net = small_net();
+    // J2_E is not reached from W_J1 through one junction.
+    let a = net.ahead("W_J1_0", 0.0, &["J2_E".into()], 5000.0).unwrap();
+    let (_, l_in, _) = lane_attrs("W_J1_0");
+    assert!((a.covered_m - l_in).abs() < 1e-9);
+    assert!(net.ahead("no_such_lane", 0.0, &[], 100.0).is_none());
+    // a position past the lane's end is read as its end, a NaN as its start
+    let end = net.ahead("W_J1_0", 1e9, &[], 100.0).unwrap();
+    assert_eq!(end.covered_m, 0.0);
+    let nan = net.ahead("W_J1_0", f64::NAN, &[], 100.0).unwrap();
+    assert!((nan.covered_m - l_in).abs() < 1e-9);
+}

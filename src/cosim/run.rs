@@ -17,8 +17,8 @@
 //!    controller gets everything from SUMO: its leader (`getLeader`, which
 //!    may change or vanish), the signals ahead on its route (`getNextTLS`,
 //!    each link's state timeline from the program: [`super::signals`]), the
-//!    speed limits of its lane and the next edges of its route, the slope
-//!    at its position (held over the horizon). The predictor predicts the
+//!    speed limits and grades of the lanes ahead on its route, read from
+//!    the network file (junctions' internal lanes included). The predictor predicts the
 //!    leader. Updates of different cars run in parallel (rayon); each car
 //!    only reads its own data, so the result does not depend on the
 //!    thread count.
@@ -44,6 +44,7 @@ use crate::mpc::build::Measured;
 use crate::mpc::fallback::car_following_input_towards;
 use crate::mpc::prediction::Prediction;
 use crate::mpc::{Mpc, MpcOptions, Plan, PlanSource, UpdateRecord};
+use crate::scenario::sumo::Network;
 use crate::scenario::{LeadSample, Metadata, RouteProfile, Scenario, Signal, SignalState};
 use crate::sim::safety_triggered;
 use rayon::prelude::*;
@@ -338,7 +339,6 @@ struct Controlled {
 #[derive(Debug, Clone)]
 struct CarObs {
     slope_rad: f64,
-    allowed_mps: f64,
     leader: Option<(String, f64)>,
     tls: Vec<NextTls>,
 }
@@ -387,6 +387,9 @@ struct Ctx<'c> {
     t: f64,
     tls_cache: HashMap<String, Logic>,
     lane_cache: HashMap<String, (f64, f64)>,
+    /// The network as read from its file, for the road ahead of a
+    /// controlled car (speed limits with the junctions' lanes, grades).
+    net: Option<Network>,
     _cfg: &'c VehicleConfig,
 }
 
@@ -607,6 +610,16 @@ pub fn run(
             "sumo-baseline.log"
         }),
     };
+    // Only the controlled cars look at the road ahead.
+    let net = if opts.control {
+        let file = opts.inputs.net_file()?;
+        Some(Network::read(&file).map_err(|e| CosimError::Input {
+            file: file.display().to_string(),
+            message: format!("the SUMO network: {e}"),
+        })?)
+    } else {
+        None
+    };
     let sumo = Sumo::start(&launch)?;
     let mut ctx = Ctx {
         sumo,
@@ -614,6 +627,7 @@ pub fn run(
         t: 0.0,
         tls_cache: HashMap::new(),
         lane_cache: HashMap::new(),
+        net,
         _cfg: cfg,
     };
     let res = run_loop(vehicle, opts, &mut ctx, n, oracle, progress);
@@ -904,7 +918,6 @@ fn run_loop(
             let v = &cars[ci].id;
             b.get(id::GET_VEHICLE, id::VAR_LEADER, v, Some(&lp));
             b.get(id::GET_VEHICLE, id::VAR_NEXT_TLS, v, None);
-            b.get(id::GET_VEHICLE, id::VAR_ALLOWED_SPEED, v, None);
             b.get(id::GET_VEHICLE, id::VAR_DISTANCE, v, None);
         }
         let a = ctx.run(&b)?;
@@ -949,7 +962,7 @@ fn run_loop(
             tr.samples.push(sample);
         }
         for (q, &ci) in ctl_live.iter().enumerate() {
-            let j = base + 4 * q;
+            let j = base + 3 * q;
             let car = &mut cars[ci];
             let tr = &res.vehicles[&car.id];
             let s = tr.samples.last().copied();
@@ -964,11 +977,10 @@ fn run_loop(
                     temp_c: plant.initial_temperature_c(),
                 };
             }
-            let odo = a.f64(j + 3).map_err(e)?;
+            let odo = a.f64(j + 2).map_err(e)?;
             car.trace.max_sync_error_m = car.trace.max_sync_error_m.max((odo - car.x.d_m).abs());
             car.obs = Some(CarObs {
                 slope_rad: s.slope_rad as f64,
-                allowed_mps: a.f64(j + 2).map_err(e)?,
                 leader: decode_leader(&a, j).map_err(e)?,
                 tls: decode_tls(&a, j + 1).map_err(e)?,
             });
@@ -1063,8 +1075,9 @@ fn run_loop(
             let Some(o) = car.obs.clone() else { continue };
             let d = car.x.d_m;
             car.sc.signals = signals_of(&o.tls, &tls_now, d, t, horizon_end, 1000.0);
-            car.sc.grade = RouteProfile::constant(o.slope_rad);
-            car.sc.speed_limit = speed_profile(ctx, &car.id, d, o.allowed_mps)?;
+            let (speed_limit, grade) = road_ahead(ctx, &car.id, d, o.slope_rad)?;
+            car.sc.speed_limit = speed_limit;
+            car.sc.grade = grade;
             if let Some((l, _)) = &o.leader {
                 car.sc.lead_length_m = leads.get(l).map_or(5.0, |x| x.length_m);
             }
@@ -1499,16 +1512,24 @@ fn red_light_decel(
         .then_some(need)
 }
 
-/// The speed limit along the controlled car's route from its position
-/// `d_m`: the allowed speed on its lane to the lane's end, then lane 0 of
-/// each next edge of its route (internal junction lanes are not counted,
-/// so later pieces start a junction's length early).
-fn speed_profile(
+/// How far ahead the road is read, m (beyond a 15 s horizon at the
+/// corridor speeds, with room for the speed-limit envelope).
+const ROAD_AHEAD_M: f64 = 600.0;
+
+/// The speed limit and the grade along the controlled car's route from its
+/// position `d_m` (profiles in route metres): from the network
+/// ([`Network::ahead`]: the legal limit of every lane driven, the
+/// junctions' internal lanes included, and the grade of the lanes' 3-D
+/// shapes). Where the network cannot place the car (a lane SUMO reports
+/// that the file does not have), the lane's limit from SUMO to the lane's
+/// end, lane 0 of the next edges, and `slope_rad` (SUMO's slope at the
+/// car) held.
+fn road_ahead(
     ctx: &mut Ctx<'_>,
     veh: &str,
     d_m: f64,
-    allowed: f64,
-) -> Result<RouteProfile, CosimError> {
+    slope_rad: f64,
+) -> Result<(RouteProfile, RouteProfile), CosimError> {
     let mut b = Batch::new();
     b.get(id::GET_VEHICLE, id::VAR_EDGES, veh, None);
     b.get(id::GET_VEHICLE, id::VAR_ROUTE_INDEX, veh, None);
@@ -1521,21 +1542,32 @@ fn speed_profile(
     let ri = a.i32(1).map_err(e)?.max(0) as usize;
     let lane = a.string(2).map_err(e)?;
     let pos = a.f64(3).map_err(e)?;
+    let next = edges.get(ri + 1..).unwrap_or(&[]);
+    if let Some(ahead) = ctx
+        .net
+        .as_ref()
+        .and_then(|net| net.ahead(&lane, pos, next, ROAD_AHEAD_M))
+    {
+        let at = |pieces: &[(f64, f64)]| {
+            RouteProfile::from_pairs(pieces.iter().map(|&(off, v)| (d_m + off, v)))
+        };
+        return Ok((at(&ahead.speed_mps), at(&ahead.grade_rad)));
+    }
     let (v_lane, len) = ctx.lane(&lane)?;
-    // the lane's legal limit (SUMO's allowed speed includes the driver's
-    // speed factor, which is not a limit for the controlled car)
-    let _ = allowed;
     let mut pairs = vec![(d_m, v_lane)];
     let mut at = d_m + (len - pos).max(0.0);
-    for edge in edges.iter().skip(ri + 1) {
-        if at > d_m + 600.0 {
+    for edge in next {
+        if at > d_m + ROAD_AHEAD_M {
             break;
         }
         let (v, l) = ctx.lane(&format!("{edge}_0"))?;
         pairs.push((at, v));
         at += l;
     }
-    Ok(RouteProfile::from_pairs(pairs))
+    Ok((
+        RouteProfile::from_pairs(pairs),
+        RouteProfile::constant(slope_rad),
+    ))
 }
 
 /// The virtual lead of a controlled car with no vehicle ahead.

@@ -86,6 +86,51 @@ pub enum SumoInputs {
 }
 
 impl SumoInputs {
+    /// The network file SUMO reads: `--net`, or the `<net-file value=…>`
+    /// of the `.sumocfg` (relative to the configuration's folder).
+    pub fn net_file(&self) -> Result<PathBuf, CosimError> {
+        match self {
+            Self::Files { net, .. } => Ok(net.clone()),
+            Self::Config(cfg) => {
+                let file = cfg.display().to_string();
+                let bad = |message: String| CosimError::Input {
+                    file: file.clone(),
+                    message,
+                };
+                let text = std::fs::read_to_string(cfg)
+                    .map_err(|e| bad(format!("cannot read the SUMO configuration: {e}")))?;
+                let mut reader = quick_xml::Reader::from_str(&text);
+                loop {
+                    match reader.read_event() {
+                        Ok(quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e))
+                            if e.name().as_ref() == b"net-file" =>
+                        {
+                            let value = e
+                                .attributes()
+                                .flatten()
+                                .find(|a| a.key.as_ref() == b"value")
+                                .map(|a| String::from_utf8_lossy(&a.value).into_owned())
+                                .filter(|v| !v.trim().is_empty())
+                                .ok_or_else(|| {
+                                    bad("<net-file>: expected a `value` attribute naming the network"
+                                        .into())
+                                })?;
+                            let dir = cfg.parent().unwrap_or_else(|| Path::new("."));
+                            return Ok(dir.join(value.trim()));
+                        }
+                        Ok(quick_xml::events::Event::Eof) => {
+                            return Err(bad(
+                                "no <net-file value=\"…\"/> in the configuration: the co-simulation reads the network for the speed limits and grades ahead".into(),
+                            ))
+                        }
+                        Ok(_) => {}
+                        Err(e) => return Err(bad(format!("XML syntax: {e}"))),
+                    }
+                }
+            }
+        }
+    }
+
     fn check(&self) -> Result<(), CosimError> {
         let exists = |p: &Path, what: &str| {
             if p.is_file() {

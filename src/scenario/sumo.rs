@@ -140,6 +140,22 @@ pub struct Network {
     lane_ix: HashMap<String, usize>,
     arcs: Vec<Vec<Arc>>,
     tls_ids: Vec<String>,
+    /// The lanes of each edge (internal edges included), by edge id.
+    edge_lanes: HashMap<String, Vec<usize>>,
+}
+
+/// The road ahead of a vehicle along its route, as read from the network
+/// ([`Network::ahead`]): pieces `(offset m from the vehicle, value)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoadAhead {
+    /// Legal speed limit of each lane driven, m/s, junctions' internal
+    /// lanes included (a turn's lower speed).
+    pub speed_mps: Vec<(f64, f64)>,
+    /// Grade, rad (positive uphill), from the lanes' 3-D shapes.
+    pub grade_rad: Vec<(f64, f64)>,
+    /// Distance covered by the pieces, m (less than asked for where the
+    /// route ends or a next edge cannot be reached).
+    pub covered_m: f64,
 }
 
 fn attr(e: &BytesStart, key: &[u8]) -> Option<String> {
@@ -411,6 +427,12 @@ impl Network {
         net.arcs = vec![Vec::new(); net.lanes.len()];
         net.add_connections(conns, file)?;
         net.add_lane_changes(&edge_lanes);
+        let mut names: Vec<(String, usize)> = edge_ix.into_iter().collect();
+        names.sort_by_key(|(_, ix)| *ix);
+        for (name, ix) in names {
+            net.edge_lanes
+                .insert(name, std::mem::take(&mut edge_lanes[ix]));
+        }
         Ok(net)
     }
 
@@ -490,6 +512,112 @@ impl Network {
     /// Ids of the traffic lights controlling connections.
     pub fn traffic_lights(&self) -> &[String] {
         &self.tls_ids
+    }
+
+    /// The road ahead of a vehicle on lane `lane` at `pos_m` (m from the
+    /// lane's start) whose route continues with `next_edges`, over at least
+    /// `reach_m` metres where the route allows: the lane's rest, then for
+    /// each next edge the internal lanes of the junction and the lane of
+    /// that edge reached with the fewest connections and lane changes (a
+    /// lane change covers no distance). Offsets are along the lanes, as SUMO's
+    /// odometer counts them. `None` if `lane` is not in the network.
+    pub fn ahead(
+        &self,
+        lane: &str,
+        pos_m: f64,
+        next_edges: &[String],
+        reach_m: f64,
+    ) -> Option<RoadAhead> {
+        let mut cur = *self.lane_ix.get(lane)?;
+        let mut out = RoadAhead {
+            speed_mps: Vec::new(),
+            grade_rad: Vec::new(),
+            covered_m: 0.0,
+        };
+        let first = &self.lanes[cur];
+        let start = if pos_m.is_finite() {
+            pos_m.clamp(0.0, first.length)
+        } else {
+            0.0
+        };
+        self.push_lane(cur, start, &mut out);
+        for edge in next_edges {
+            if out.covered_m >= reach_m {
+                break;
+            }
+            let Some(targets) = self.edge_lanes.get(edge) else {
+                break;
+            };
+            let Some(path) = self.path_to_any(cur, targets) else {
+                break;
+            };
+            for (_, arc) in path {
+                if !arc.lateral {
+                    self.push_lane(arc.to, 0.0, &mut out);
+                }
+                cur = arc.to;
+            }
+        }
+        Some(out)
+    }
+
+    /// Append lane `ix` from `start` (m along it) to the pieces.
+    fn push_lane(&self, ix: usize, start: f64, out: &mut RoadAhead) {
+        let lane = &self.lanes[ix];
+        let base = out.covered_m;
+        out.speed_mps.push((base, lane.speed));
+        // the grade piece containing `start`, then those after it
+        let from = lane
+            .grade
+            .iter()
+            .rposition(|&(p, _)| p <= start)
+            .unwrap_or(0);
+        for (j, &(p, g)) in lane.grade.iter().enumerate().skip(from) {
+            let off = if j == from { 0.0 } else { p - start };
+            out.grade_rad.push((base + off, g));
+        }
+        out.covered_m = base + (lane.length - start).max(0.0);
+    }
+
+    /// Fewest-arc lane path from `from` to any lane of `targets`
+    /// (excluding `from`), breadth first over the connections.
+    fn path_to_any(&self, from: usize, targets: &[usize]) -> Option<Vec<(usize, Arc)>> {
+        if targets.contains(&from) {
+            return Some(Vec::new());
+        }
+        let mut prev: HashMap<usize, (usize, Arc)> = HashMap::new();
+        let mut seen = vec![false; self.lanes.len()];
+        seen[from] = true;
+        let mut q = VecDeque::from([from]);
+        // a junction is crossed in a handful of arcs; the bound keeps a
+        // disconnected route from searching the whole network
+        let mut budget = 5_000usize;
+        while let Some(x) = q.pop_front() {
+            budget = budget.checked_sub(1)?;
+            for arc in &self.arcs[x] {
+                if seen[arc.to] {
+                    continue;
+                }
+                seen[arc.to] = true;
+                prev.insert(arc.to, (x, *arc));
+                if targets.contains(&arc.to) {
+                    let mut out = Vec::new();
+                    let mut y = arc.to;
+                    while y != from {
+                        let (p, a) = prev[&y];
+                        out.push((p, a));
+                        y = p;
+                    }
+                    out.reverse();
+                    return Some(out);
+                }
+                // only through the junction: internal lanes and lane changes
+                if self.lanes[arc.to].id.starts_with(':') || arc.lateral {
+                    q.push_back(arc.to);
+                }
+            }
+        }
+        None
     }
 
     /// Shortest lane path `from → to` (excluding `from`), as arcs.
