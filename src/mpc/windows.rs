@@ -220,8 +220,11 @@ pub fn candidates(
             // it keeps an infeasible row (and fails), as it should
             let d1 = kin.d0 + dt_s * kin.v0.max(0.0);
             let hold = (s - STOP_MARGIN_M).max((d1 + HOLD_ROOM_M).min(s));
-            let t_hold = (open + dt_s - t0_s).min(horizon);
-            if t_hold > 0.0 && kin.d_near(t_hold) > hold + 1e-6 {
+            // The rows below bound the samples k ≥ 1 with t_k < open + dt;
+            // the screen checks the last of them (none when the window is
+            // already open at t0: the car may cross in the first step).
+            let k_last = (((open - t0_s) / dt_s + 1.0 - 1e-9).ceil() - 1.0).min(n as f64);
+            if k_last >= 1.0 && kin.d_near(k_last * dt_s) > hold + 1e-6 {
                 continue 'combo;
             }
             // ... and being past s by `close` must be possible, also behind the lead.
@@ -253,4 +256,86 @@ pub fn candidates(
         });
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{Signal, SignalInterval};
+
+    fn road(stop_line_m: f64, green_from_s: f64) -> Road {
+        let iv = |start_s, end_s, state| SignalInterval {
+            start_s,
+            end_s,
+            state,
+        };
+        Road {
+            signals: vec![Signal {
+                id: "J:0".into(),
+                stop_line_m,
+                intervals: vec![
+                    iv(0.0, green_from_s, SignalState::Red),
+                    iv(green_from_s, green_from_s + 40.0, SignalState::Green),
+                    iv(
+                        green_from_s + 40.0,
+                        green_from_s + 43.0,
+                        SignalState::Yellow,
+                    ),
+                ],
+            }],
+            ..Road::default()
+        }
+    }
+
+    fn kin(d0: f64, v0: f64) -> Kinematics {
+        Kinematics {
+            d0,
+            v0,
+            decel: 3.0,
+            accel: 2.0,
+            v_max: 14.0,
+        }
+    }
+
+    fn crosses(c: &[Candidate]) -> bool {
+        c.iter()
+            .any(|c| matches!(c.choices.as_slice(), [(_, _, Choice::Cross(_))]))
+    }
+
+    #[test]
+    fn a_window_opening_at_the_update_is_kept_for_a_car_at_its_stop_margin() {
+        // The car is at the stop margin, too fast to stop, as its light
+        // turns green: it may cross in the first step, which no row bounds.
+        let (n, dt) = (150, 0.1);
+        let r = road(100.0, 45.0);
+        let k = kin(100.0 - STOP_MARGIN_M, 13.6);
+        let far = vec![1e6; n + 1];
+        let c = candidates(&r, 45.0, n, dt, &k, &far, 0.5, true);
+        assert!(crosses(&c), "{c:?}");
+        let cross = c.iter().find(|c| crosses(std::slice::from_ref(c))).unwrap();
+        assert!(cross.upper.iter().all(Option::is_none), "{:?}", cross.upper);
+        // One step before the green the same car cannot hold behind the
+        // line at the sample of the switch: no candidate.
+        let early = candidates(&r, 44.9, n, dt, &k, &far, 0.5, true);
+        assert!(!crosses(&early), "{early:?}");
+    }
+
+    #[test]
+    fn the_screen_checks_the_last_sample_the_hold_rows_bound() {
+        // Green at t0 + 2 s: the rows bound k = 1..=20; a car that braking
+        // fully is exactly at the line at k = 20, still rolling at 1 m/s,
+        // keeps the window (it crosses in the step after the switch).
+        let (n, dt) = (150, 0.1);
+        let r = road(100.0, 12.0);
+        let v0 = 7.0;
+        let d0 = 100.0 - STOP_MARGIN_M - (v0 * 2.0 - 0.5 * 3.0 * 4.0);
+        let far = vec![1e6; n + 1];
+        let c = candidates(&r, 10.0, n, dt, &kin(d0, v0), &far, 0.5, true);
+        let cross = c.iter().find(|c| crosses(std::slice::from_ref(c))).unwrap();
+        let bounded: Vec<usize> = (0..=n).filter(|&k| cross.upper[k].is_some()).collect();
+        assert_eq!(bounded, (1..=20).collect::<Vec<_>>());
+        // a little faster and it cannot: the window is screened out
+        let c = candidates(&r, 10.0, n, dt, &kin(d0, v0 + 0.3), &far, 0.5, true);
+        assert!(!crosses(&c));
+    }
 }
