@@ -222,6 +222,38 @@ pub fn free_road(
     }
 }
 
+/// The lead the controller follows: at each step the nearer of the
+/// predicted vehicle ahead and the virtual free-road lead
+/// ([`free_road`] from the controlled car's own state).
+///
+/// A vehicle far ahead (beyond the controller's far-gap band `d_max`, up to
+/// the 250 m look-ahead), or one that will have crossed a stop line the
+/// controlled car must wait at, is not something to close up to: the far
+/// band would pull the car towards it (through a red if need be), and the
+/// gap slacks of hundreds of metres scale the OCP so badly that its solves
+/// run out of iterations. Where the vehicle ahead is nearer than the
+/// virtual lead, it is followed unchanged. Positions, speeds and
+/// accelerations are taken together from the same source at each step.
+pub fn nearer_of(lead: &Prediction, virtual_lead: &Prediction) -> Prediction {
+    let n = lead.rear_m.len().min(virtual_lead.rear_m.len());
+    let mut p = Prediction {
+        rear_m: Vec::with_capacity(n),
+        v_mps: Vec::with_capacity(n),
+        a_mps2: Vec::with_capacity(n),
+    };
+    for k in 0..n {
+        let src = if lead.rear_m[k] <= virtual_lead.rear_m[k] {
+            lead
+        } else {
+            virtual_lead
+        };
+        p.rear_m.push(src.rear_m[k]);
+        p.v_mps.push(src.v_mps[k]);
+        p.a_mps2.push(src.a_mps2[k]);
+    }
+    p
+}
+
 /// Root-mean-square difference of two position series over their common
 /// length, m (NaN when empty).
 pub fn rmse(a: &[f64], b: &[f64]) -> f64 {
@@ -266,6 +298,41 @@ mod tests {
         // Euler: sum of v_k·dt for v_k = 10 − 0.2k, k = 0..49 = 25.5 m
         assert!((stop - 25.5).abs() < 1e-6, "{stop}");
         assert!(p.rear_m.windows(2).all(|w| w[1] >= w[0]));
+    }
+
+    #[test]
+    fn a_lead_beyond_the_virtual_lead_is_not_followed() {
+        // the virtual lead of a car at 0 m, 10 m/s, stopping for a red at
+        // 100 m: 64 m ahead of its own free trajectory
+        let red = Signal {
+            id: "J:0".into(),
+            stop_line_m: 100.0,
+            intervals: vec![SignalInterval {
+                start_s: 0.0,
+                end_s: 100.0,
+                state: SignalState::Red,
+            }],
+        };
+        let virt = free_road(0.0, 10.0, 13.9, 64.0, &[red], 0.0, 150, 0.1);
+        // a lead 200 m ahead at 15 m/s (it crossed before the red)
+        let mut far = lead(15.0, 0.0);
+        far.rear_m = 200.0;
+        let p = nearer_of(&constant_speed(&far, 150, 0.1), &virt);
+        assert_eq!(p.rear_m, virt.rear_m);
+        assert_eq!(p.v_mps, virt.v_mps);
+        // the car can stay within the far-gap band (80 m) of what it
+        // follows while it waits at the line
+        assert!(p.rear_m[150] - 100.0 < 80.0, "{}", p.rear_m[150]);
+        // a lead 30 m ahead, slower than the virtual one, is followed
+        // until the virtual lead, stopping for the red, is nearer
+        let near = constant_speed(&lead(8.0, 0.0), 150, 0.1);
+        let p = nearer_of(&near, &virt);
+        assert_eq!(p.rear_m[..20], near.rear_m[..20]);
+        assert_eq!(p.v_mps[..20], near.v_mps[..20]);
+        for k in 0..=150 {
+            assert_eq!(p.rear_m[k], near.rear_m[k].min(virt.rear_m[k]));
+        }
+        assert!(p.rear_m.windows(2).all(|w| w[1] >= w[0] - 1e-12));
     }
 
     #[test]

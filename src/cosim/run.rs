@@ -1160,7 +1160,13 @@ fn run_loop(
             .enumerate()
             .filter(|(i, car)| due_set.contains(i) && car.obs.is_some() && !car.in_safety)
             .filter_map(|(i, car)| {
-                let (pred, _, _) = car.pred.as_ref()?;
+                let (pred, leader, _) = car.pred.as_ref()?;
+                // a vehicle ahead is followed only where it is nearer than
+                // the virtual free-road lead (predict::nearer_of)
+                let followed = leader
+                    .is_some()
+                    .then(|| predict::nearer_of(pred, &free_road_prediction(cfg, car, t, n)));
+                let pred = followed.as_ref().unwrap_or(pred);
                 let meas = Measured {
                     d_m: car.x.d_m,
                     v_mps: car.x.v_mps,
