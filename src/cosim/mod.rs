@@ -9,10 +9,12 @@
 //!   constant speed, constant acceleration, car-following model);
 //! - [`run`] — the co-simulation loop (controlled cars on ecodrive's plant,
 //!   everything else on SUMO's models) and its records;
+//! - [`pair`] — the co-simulation and its baseline run side by side;
 //! - [`metrics`] — per-vehicle and fleet metrics against the baseline run;
 //! - [`plots`] — the time–space diagram and energy against penetration.
 
 pub mod metrics;
+pub mod pair;
 #[cfg(feature = "figures")]
 pub mod plots;
 pub mod predict;
@@ -21,6 +23,7 @@ pub mod signals;
 pub mod sumo;
 pub mod traci;
 
+pub use pair::run_with_baseline;
 pub use predict::PredictorKind;
 pub use run::{run, CosimOptions, CosimResult};
 pub use sumo::{find_sumo, SumoInputs};

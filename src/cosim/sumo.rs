@@ -183,6 +183,12 @@ pub struct Sumo {
     log_file: PathBuf,
 }
 
+/// Held from choosing a port until SUMO accepted the connection on it, so
+/// that two runs of this process started at once (the baseline beside the
+/// co-simulation, [`crate::cosim::pair`]) can neither pick the same port nor
+/// connect to each other's SUMO.
+static STARTING: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 fn free_port() -> Result<u16, std::io::Error> {
     let l = TcpListener::bind(("127.0.0.1", 0))?;
     Ok(l.local_addr()?.port())
@@ -206,6 +212,8 @@ impl Sumo {
     /// Start SUMO and connect to it.
     pub fn start(opts: &LaunchOptions) -> Result<Self, CosimError> {
         opts.inputs.check()?;
+        // a panic elsewhere while holding it leaves nothing to repair
+        let _starting = STARTING.lock().unwrap_or_else(|p| p.into_inner());
         let mut last_err = String::new();
         // The port is free when chosen; another process may take it before
         // SUMO binds it, so a failed start is retried on a new port.

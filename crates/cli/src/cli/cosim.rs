@@ -4,7 +4,9 @@ use anyhow::{bail, Context};
 use ecodrive::config::VehicleConfig;
 use ecodrive::cosim::metrics::{summarize, Summary, VehicleMetrics};
 use ecodrive::cosim::plots::{penetration_figure, time_space, PenetrationRow};
-use ecodrive::cosim::{find_sumo, run, CosimOptions, CosimResult, PredictorKind, SumoInputs};
+use ecodrive::cosim::{
+    find_sumo, run, run_with_baseline, CosimOptions, CosimResult, PredictorKind, SumoInputs,
+};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -281,8 +283,21 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
         o.penetration = p;
         let mut b = o.clone();
         b.control = false;
-        let base = one_run(&car, &b, "baseline (SUMO drives)")?;
-        let res = one_run(&car, &o, "co-simulation")?;
+        // the two runs are independent: side by side, each with its SUMO
+        let bars = indicatif::MultiProgress::new();
+        let pb_base = bars.add(progress_bar(
+            "baseline (SUMO drives)",
+            0.0,
+            b.until_s.min(1e6),
+        ));
+        let pb_run = bars.add(progress_bar("co-simulation", 0.0, o.until_s.min(1e6)));
+        let (base, res) = run_with_baseline(&car, &o, &b, &|control, t| {
+            let pb = if control { &pb_run } else { &pb_base };
+            pb.set_position(t.max(0.0) as u64);
+        });
+        pb_base.finish_and_clear();
+        pb_run.finish_and_clear();
+        let (base, res) = (base?, res?);
         let (s, vm, bm) = summarize(
             cfg,
             &plant,
