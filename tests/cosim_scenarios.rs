@@ -321,3 +321,59 @@ fn penetration_runs_are_deterministic_whatever_the_thread_count() {
     assert!(q.controlled.keys().all(|k| a.controlled.contains_key(k)));
     assert!(q.controlled.len() < a.controlled.len());
 }
+
+#[test]
+fn the_baseline_beside_the_co_simulation_gives_what_each_gives_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("traffic.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.penetration = 0.3;
+    o.until_s = 60.0;
+    o.seed = 5;
+    let mut b = o.clone();
+    b.control = false;
+    let progressed = std::sync::Mutex::new((0.0f64, 0.0f64));
+    let (base, res) = ecodrive::cosim::run_with_baseline(&c.car, &o, &b, &|control, t| {
+        let mut p = progressed.lock().unwrap();
+        if control {
+            p.1 = p.1.max(t);
+        } else {
+            p.0 = p.0.max(t);
+        }
+    });
+    let (base, res) = (
+        base.expect("baseline runs"),
+        res.expect("co-simulation runs"),
+    );
+    let p = *progressed.lock().unwrap();
+    assert!(
+        p.0 >= 59.9 && p.1 >= 59.9,
+        "both runs report progress: {p:?}"
+    );
+    assert!(!res.controlled.is_empty());
+    // the summaries without their wall-time figures
+    let untimed = |s: &Summary| {
+        let mut v = serde_json::to_value(s).unwrap();
+        v.as_object_mut().unwrap().remove("timing");
+        for c in v["controlled"].as_array_mut().unwrap() {
+            let c = c.as_object_mut().unwrap();
+            c.remove("prediction_cost_ms");
+            c.remove("update_mean_ms");
+        }
+        v.to_string()
+    };
+    let (side_by_side, _, _) = summarize(&c.cfg, &c.plant, &res, &base, "constant-accel", 5, 0.3);
+    let (sequential, _) = pair(&c, &o);
+    assert_eq!(untimed(&side_by_side), untimed(&sequential));
+    // and the SUMO-driven run itself is the same vehicle by vehicle
+    let alone = run(&c.car, &b, &|_| {}).unwrap();
+    for (id, v) in &alone.vehicles {
+        assert_eq!(
+            format!("{:?}", v.samples),
+            format!("{:?}", base.vehicles[id].samples),
+            "{id}"
+        );
+    }
+}

@@ -10,6 +10,7 @@
 //! - [`run`] — the co-simulation loop (controlled cars on ecodrive's plant,
 //!   everything else on SUMO's models) and its records;
 //! - [`pair`] — the co-simulation and its baseline run side by side;
+//! - [`state`] — repair of SUMO's saved state before the oracle loads it;
 //! - [`metrics`] — per-vehicle and fleet metrics against the baseline run;
 //! - [`plots`] — the time–space diagram and energy against penetration.
 
@@ -20,6 +21,7 @@ pub mod plots;
 pub mod predict;
 pub mod run;
 pub mod signals;
+pub mod state;
 pub mod sumo;
 pub mod traci;
 

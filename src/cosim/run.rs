@@ -1579,6 +1579,13 @@ fn oracle_lookahead(
     let e = |x| traci_err(t, x);
     let t0 = Instant::now();
     ctx.sumo.conn.save_state(state_path).map_err(e)?;
+    // SUMO's saved lane-change advices repeat and grow with every cycle
+    super::state::repair_state_file(std::path::Path::new(state_path)).map_err(|err| {
+        CosimError::Input {
+            file: state_path.to_string(),
+            message: format!("cannot repair SUMO's saved state: {err}"),
+        }
+    })?;
     let active: Vec<usize> = (0..cars.len()).filter(|&i| cars[i].obs.is_some()).collect();
     let speeds: Vec<Vec<f64>> = active
         .iter()
