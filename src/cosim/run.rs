@@ -383,6 +383,9 @@ fn dummy_lead() -> Vec<LeadSample> {
 
 struct Ctx<'c> {
     sumo: Sumo,
+    /// The oracle's second SUMO: it loads the main run's saved state and
+    /// runs the look-ahead, so that the main run is never reloaded.
+    shadow: Option<Sumo>,
     traci_s: f64,
     t: f64,
     tls_cache: HashMap<String, Logic>,
@@ -608,8 +611,16 @@ pub fn run(
         }),
     };
     let sumo = Sumo::start(&launch)?;
+    let shadow = if oracle {
+        let mut l = launch.clone();
+        l.log_file = opts.work_dir.join("sumo-oracle.log");
+        Some(Sumo::start(&l)?)
+    } else {
+        None
+    };
     let mut ctx = Ctx {
         sumo,
+        shadow,
         traci_s: 0.0,
         t: 0.0,
         tls_cache: HashMap::new(),
@@ -618,6 +629,9 @@ pub fn run(
     };
     let res = run_loop(vehicle, opts, &mut ctx, n, oracle, progress);
     let shut = ctx.sumo.shutdown();
+    if let Some(sh) = ctx.shadow.as_mut() {
+        let _ = sh.shutdown();
+    }
     let mut res = match res {
         Ok(r) => r,
         Err(e) => {
@@ -1579,14 +1593,35 @@ fn oracle_lookahead(
     let e = |x| traci_err(t, x);
     let t0 = Instant::now();
     ctx.sumo.conn.save_state(state_path).map_err(e)?;
-    // SUMO's saved lane-change advices repeat and grow with every cycle
+    // SUMO's saved lane-change advices repeat (and grew geometrically when
+    // the same SUMO reloaded its own state at every update)
     super::state::repair_state_file(std::path::Path::new(state_path)).map_err(|err| {
         CosimError::Input {
             file: state_path.to_string(),
             message: format!("cannot repair SUMO's saved state: {err}"),
         }
     })?;
+    let Some(sh) = ctx.shadow.as_mut() else {
+        return Err(CosimError::Input {
+            file: "--predictor oracle".into(),
+            message: "the oracle's second SUMO is not running".into(),
+        });
+    };
+    // the look-ahead runs in the second SUMO from the main run's state
+    // (a loaded state carries no speed mode: the controlled cars get theirs)
+    sh.conn.load_state(state_path).map_err(e)?;
     let active: Vec<usize> = (0..cars.len()).filter(|&i| cars[i].obs.is_some()).collect();
+    {
+        let mut b = Batch::new();
+        for &i in &active {
+            let mut w = Writer::default();
+            w.typed_i32(0);
+            b.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, &cars[i].id, &w);
+        }
+        if !b.is_empty() {
+            sh.conn.run(&b).map_err(e)?;
+        }
+    }
     let speeds: Vec<Vec<f64>> = active
         .iter()
         .map(|&i| {
@@ -1614,7 +1649,7 @@ fn oracle_lookahead(
             b.get(id::GET_VEHICLE, id::VAR_SPEED, l, None);
         }
         if !b.is_empty() {
-            let a = ctx.sumo.conn.run(&b).map_err(e)?;
+            let a = sh.conn.run(&b).map_err(e)?;
             for (i, l) in tracked.iter().enumerate() {
                 odo.insert(
                     l.clone(),
@@ -1633,12 +1668,12 @@ fn oracle_lookahead(
             b.set(id::SET_VEHICLE, id::VAR_SPEED, &cars[i].id, &w);
         }
         if !b.is_empty() {
-            ctx.sumo.conn.run(&b).map_err(e)?;
+            sh.conn.run(&b).map_err(e)?;
         }
-        ctx.sumo.conn.step(0.0).map_err(e)?;
+        sh.conn.step(0.0).map_err(e)?;
         let mut b = Batch::new();
         b.get(id::GET_SIM, id::VAR_ARRIVED_VEHICLES_IDS, "", None);
-        let a = ctx.sumo.conn.run(&b).map_err(e)?;
+        let a = sh.conn.run(&b).map_err(e)?;
         for v in a.string_list(0).map_err(e)? {
             gone.insert(v);
         }
@@ -1651,23 +1686,12 @@ fn oracle_lookahead(
             b.get(id::GET_VEHICLE, id::VAR_DISTANCE, l, None);
             b.get(id::GET_VEHICLE, id::VAR_SPEED, l, None);
         }
-        let a = ctx.sumo.conn.run(&b).map_err(e)?;
+        let a = sh.conn.run(&b).map_err(e)?;
         for (i, l) in alive.iter().enumerate() {
             odo.get_mut(*l)
                 .expect("tracked")
                 .push((a.f64(2 * i).map_err(e)?, a.f64(2 * i + 1).map_err(e)?));
         }
-    }
-    ctx.sumo.conn.load_state(state_path).map_err(e)?;
-    // restore the controlled cars' speed mode (a loaded state carries none)
-    let mut b = Batch::new();
-    for &i in &active {
-        let mut w = Writer::default();
-        w.typed_i32(0);
-        b.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, &cars[i].id, &w);
-    }
-    if !b.is_empty() {
-        ctx.sumo.conn.run(&b).map_err(e)?;
     }
     ctx.traci_s += 0.0 * t0.elapsed().as_secs_f64();
     for &i in due {
