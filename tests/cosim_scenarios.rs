@@ -321,3 +321,112 @@ fn penetration_runs_are_deterministic_whatever_the_thread_count() {
     assert!(q.controlled.keys().all(|k| a.controlled.contains_key(k)));
     assert!(q.controlled.len() < a.controlled.len());
 }
+
+/// A controlled left turn on a permissive green across oncoming traffic
+/// (docs/COSIM.md, "Safety at junctions"): the ego comes south from N1 and
+/// turns east at J1 on its link 1, `g` (yield) in J1's first phase, across
+/// 900 veh/h of northbound through cars on link 3 (`G`). The controller
+/// sees the link as green; SUMO's right of way, kept on for the car in
+/// the yield zone, holds it, and the plant follows SUMO.
+#[test]
+fn controlled_left_turn_on_a_permissive_green_yields_to_oncoming_cars() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("left.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into()];
+    o.until_s = 90.0;
+    let res = run(&c.car, &o, &|_| {}).expect("co-simulation runs");
+    let ct = &res.controlled["ego"];
+    let ego = &res.vehicles["ego"];
+    // the situation: the ego reached J1 while its link was `g`
+    let edge_of = |s: &ecodrive::cosim::run::Sample| {
+        (s.edge != ecodrive::cosim::run::NO_EDGE).then(|| res.edges[s.edge as usize].as_str())
+    };
+    let t_first = |f: &dyn Fn(Option<&str>) -> bool| {
+        ego.samples
+            .iter()
+            .enumerate()
+            .find(|(_, s)| s.edge != ecodrive::cosim::run::NO_EDGE && f(edge_of(s)))
+            .map(|(i, _)| ego.depart_s + i as f64 * res.dt_s)
+    };
+    // it left its approach (passed the stop line) while link 1 was `g`
+    let passed = t_first(&|e| e != Some("N1_J1")).expect("the ego passed J1's stop line");
+    let entered = t_first(&|e| e == Some("J1_J2")).expect("the ego turned onto J1_J2");
+    assert!(
+        passed < 42.0,
+        "passed the stop line in J1's first phase: {passed} s"
+    );
+    assert!(ct.yield_zone_steps > 0, "the ego drove in a yield zone");
+    assert!(
+        ct.sumo_yield_steps > 0,
+        "SUMO held the ego for the oncoming cars"
+    );
+    eprintln!(
+        "left turn: passed {passed:.1} s, on J1_J2 {entered:.1} s, {} held steps, {} zone steps",
+        ct.sumo_yield_steps, ct.yield_zone_steps
+    );
+    assert_eq!(res.collisions, 0, "SUMO counted no collision");
+    assert_eq!(ego.collisions, 0);
+    assert_eq!(ct.red_crossings, 0);
+    // plant and SUMO stay in step (a held step is checked against SUMO's
+    // own speed)
+    assert!(ct.max_sync_error_m < 1e-6, "sync {}", ct.max_sync_error_m);
+    // the held steps are on the plant's record: it slowed where SUMO did
+    assert!(ct.steps.iter().any(|s| s.sumo_yield));
+    let v_min_before = ct
+        .steps
+        .iter()
+        .filter(|s| s.t_s < entered)
+        .map(|s| s.v_mps)
+        .fold(f64::INFINITY, f64::min);
+    assert!(v_min_before < 8.0, "it slowed to yield: {v_min_before} m/s");
+}
+
+/// The same turn with SUMO's checks off (speed mode 0 throughout, the
+/// behaviour before the yield zones): the ego is not held and collides
+/// with an oncoming car. This is what the test above guards against.
+#[test]
+fn without_the_right_of_way_the_same_left_turn_collides() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("left.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into()];
+    o.until_s = 90.0;
+    o.right_of_way = false;
+    let res = run(&c.car, &o, &|_| {}).expect("co-simulation runs");
+    let ct = &res.controlled["ego"];
+    assert_eq!(ct.sumo_yield_steps, 0);
+    assert_eq!(ct.yield_zone_steps, 0);
+    assert!(
+        res.vehicles["ego"].collisions > 0,
+        "speed mode 0: the ego turned into an oncoming car"
+    );
+}
+
+/// The other side of the same junction: a controlled car drives north
+/// through J1 on `G` while SUMO's left turners from N1 must yield to it
+/// (link 1, `g`). A controlled car still registers its approach at the
+/// junction, so SUMO's drivers see it: no collision.
+#[test]
+fn sumos_left_turners_yield_to_a_controlled_through_car() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("leftfoe.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into()];
+    o.until_s = 60.0;
+    let res = run(&c.car, &o, &|_| {}).expect("co-simulation runs");
+    let ct = &res.controlled["ego"];
+    assert!(
+        res.vehicles["ego"].arrive_s.is_some(),
+        "the ego got through"
+    );
+    assert_eq!(res.collisions, 0, "SUMO counted no collision");
+    assert_eq!(ct.red_crossings, 0);
+    assert_eq!(ct.yield_zone_steps, 0, "a `G` link opens no yield zone");
+}

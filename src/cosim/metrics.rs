@@ -210,6 +210,11 @@ pub struct ControlledSummary {
     pub update_mean_ms: f64,
     /// Largest |SUMO odometer − plant position|, m.
     pub max_sync_error_m: f64,
+    /// Steps in which SUMO held the car for the right of way (drove it
+    /// slower than set) and the plant followed SUMO.
+    pub sumo_yield_steps: usize,
+    /// Steps driven in a yield zone (SUMO's right-of-way checks on).
+    pub yield_zone_steps: usize,
 }
 
 /// The fleet against the baseline.
@@ -469,6 +474,8 @@ pub fn summarize(
             prediction_cost_ms: 1e3 * mean(ct.predictions.iter().map(|p| p.cost_s)),
             update_mean_ms: 1e3 * mean(ct.updates.iter().map(|u| u.solve_time_s)),
             max_sync_error_m: ct.max_sync_error_m,
+            sumo_yield_steps: ct.sumo_yield_steps,
+            yield_zone_steps: ct.yield_zone_steps,
         });
     }
     let both: Vec<(&VehicleMetrics, &VehicleMetrics)> = vm

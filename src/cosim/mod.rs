@@ -10,7 +10,9 @@
 //! - [`run`] — the co-simulation loop (controlled cars on ecodrive's plant,
 //!   everything else on SUMO's models) and its records;
 //! - [`metrics`] — per-vehicle and fleet metrics against the baseline run;
-//! - [`plots`] — the time–space diagram and energy against penetration.
+//! - [`plots`] — the time–space diagram and energy against penetration;
+//! - [`yielding`] — right of way for controlled cars (SUMO's speed mode in
+//!   yield zones, when SUMO held a car).
 
 pub mod metrics;
 #[cfg(feature = "figures")]
@@ -20,6 +22,7 @@ pub mod run;
 pub mod signals;
 pub mod sumo;
 pub mod traci;
+pub mod yielding;
 
 pub use predict::PredictorKind;
 pub use run::{run, CosimOptions, CosimResult};

@@ -36,6 +36,9 @@ use super::predict::{self, LeadNow, PredictorKind};
 use super::signals::{is_fixed_time, link_state, link_timeline};
 use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
 use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
+use super::yielding::{
+    speed_mode as yield_speed_mode, sumo_held, zone_until, SPEED_MODE_FREE, SPEED_MODE_YIELD,
+};
 use super::CosimError;
 use crate::config::VehicleConfig;
 use crate::controller::Controller;
@@ -89,6 +92,10 @@ pub struct CosimOptions {
     /// controlled car is made to fail ([`crate::mpc::Fault::SolverFailure`]),
     /// so that the fallback chain drives. `None`: no fault.
     pub fail_updates_from_s: Option<f64>,
+    /// SUMO's right-of-way checks for controlled cars in yield zones
+    /// ([`super::yielding`]); false: speed mode 0 throughout (no car is
+    /// held for a foe; for comparison only).
+    pub right_of_way: bool,
 }
 
 /// The controller's options without the wall-clock cap per solve: the
@@ -119,6 +126,7 @@ impl CosimOptions {
             work_dir,
             leader_look_ahead_m: 250.0,
             fail_updates_from_s: None,
+            right_of_way: true,
         }
     }
 }
@@ -193,6 +201,10 @@ pub struct CarStep {
     pub safety: bool,
     /// Source of the inputs.
     pub source: PlanSource,
+    /// SUMO drove the car slower than set in the step that ended at `t_s`
+    /// (its right of way held it); the plant was brought to SUMO's speed
+    /// and position.
+    pub sumo_yield: bool,
 }
 
 /// A prediction made at an update, kept to measure its error.
@@ -257,8 +269,15 @@ pub struct ControlledTrace {
     pub leader_changes: usize,
     /// Distinct leaders seen at updates.
     pub leaders: Vec<String>,
-    /// Largest |SUMO odometer − plant position| seen, m.
+    /// Largest |SUMO odometer − plant position| seen, m (in a step in
+    /// which SUMO held the car: against the plant's previous position
+    /// advanced at SUMO's speed).
     pub max_sync_error_m: f64,
+    /// Steps in which SUMO drove the car slower than set (it held it for
+    /// the right of way); the plant followed SUMO.
+    pub sumo_yield_steps: usize,
+    /// Steps driven in a yield zone (SUMO's right-of-way checks on).
+    pub yield_zone_steps: usize,
     /// Steps in which SUMO did not have the car on the network (teleport).
     pub missing_steps: usize,
 }
@@ -332,6 +351,15 @@ struct Controlled {
     obs: Option<CarObs>,
     /// Prediction for this step's update.
     pred: Option<(Prediction, Option<String>, f64)>,
+    /// Speed set in SUMO for the step that just ended, m/s, the plant's
+    /// state at that step's start and the grade it drove, rad.
+    set_speed: Option<(f64, PlantState, f64)>,
+    /// Odometer up to which the car is in a yield zone, m.
+    zone_until_m: f64,
+    /// Speed mode SUMO has for the car.
+    speed_mode: i32,
+    /// SUMO held the car in the step that just ended.
+    held: bool,
 }
 
 /// What SUMO says about a controlled car at a step.
@@ -810,7 +838,7 @@ fn run_loop(
                 );
                 if selected && opts.control {
                     let mut w = Writer::default();
-                    w.typed_i32(0);
+                    w.typed_i32(SPEED_MODE_FREE);
                     take.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, v, &w);
                     cars.push(Controlled {
                         id: v.clone(),
@@ -855,10 +883,16 @@ fn run_loop(
                             leader_changes: 0,
                             leaders: Vec::new(),
                             max_sync_error_m: 0.0,
+                            sumo_yield_steps: 0,
+                            yield_zone_steps: 0,
                             missing_steps: 0,
                         },
                         obs: None,
                         pred: None,
+                        set_speed: None,
+                        zone_until_m: f64::NEG_INFINITY,
+                        speed_mode: SPEED_MODE_FREE,
+                        held: false,
                     });
                 }
             }
@@ -965,17 +999,49 @@ fn run_loop(
                 };
             }
             let odo = a.f64(j + 3).map_err(e)?;
-            car.trace.max_sync_error_m = car.trace.max_sync_error_m.max((odo - car.x.d_m).abs());
+            // SUMO held the car (its right of way in a yield zone): the
+            // plant follows SUMO, i.e. it braked to SUMO's speed (friction
+            // brake, nothing recuperated) and is where SUMO put it
+            car.held = false;
+            let sync = match car.set_speed {
+                Some((set, x_prev, grade)) if sumo_held(set, s.v_mps) => {
+                    car.held = true;
+                    car.trace.sumo_yield_steps += 1;
+                    let err = (odo - (x_prev.d_m + s.v_mps * dt)).abs();
+                    // the step is driven again without traction, braking
+                    // to SUMO's speed (no propulsion energy for a step in
+                    // which SUMO held the car)
+                    let r = hold_step(plant, &x_prev, s.v_mps, grade, dt);
+                    if let Some(last) = car.trace.steps.last_mut() {
+                        last.p_bat_w = r.p_bat_w;
+                    }
+                    car.x = PlantState {
+                        d_m: odo,
+                        v_mps: r.next.v_mps.min(s.v_mps),
+                        ..r.next
+                    };
+                    (car.tf_fb, car.tr_fb) = (0.0, 0.0);
+                    err
+                }
+                _ => (odo - car.x.d_m).abs(),
+            };
+            car.trace.max_sync_error_m = car.trace.max_sync_error_m.max(sync);
+            let tls = decode_tls(&a, j + 1).map_err(e)?;
+            let links: Vec<(f64, char)> = tls.iter().map(|nt| (nt.distance_m, nt.state)).collect();
+            if opts.right_of_way {
+                car.zone_until_m = zone_until(car.x.d_m, &links, car.zone_until_m);
+            }
             car.obs = Some(CarObs {
                 slope_rad: s.slope_rad as f64,
                 allowed_mps: a.f64(j + 2).map_err(e)?,
                 leader: decode_leader(&a, j).map_err(e)?,
-                tls: decode_tls(&a, j + 1).map_err(e)?,
+                tls,
             });
         }
         for car in cars.iter_mut() {
             if !ctl_ix.contains_key(car.id.as_str()) {
                 car.obs = None;
+                car.set_speed = None;
                 car.trace.missing_steps += 1;
             }
         }
@@ -1360,15 +1426,29 @@ fn run_loop(
                 lead_v_mps: lead_v,
                 safety,
                 source,
+                sumo_yield: car.held,
             });
             if safety {
                 (car.tf_fb, car.tr_fb) = (r.applied.t_front_nm, r.applied.t_rear_nm);
             } else {
                 (car.tf_fb, car.tr_fb) = (u_plan.t_front_nm, u_plan.t_rear_nm);
             }
+            // SUMO's right-of-way checks in a yield zone (set before the
+            // speed, both apply to the coming step)
+            let mode = yield_speed_mode(car.x.d_m, car.zone_until_m);
+            if mode != car.speed_mode {
+                let mut w = Writer::default();
+                w.typed_i32(mode);
+                b.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, &car.id, &w);
+                car.speed_mode = mode;
+            }
+            if mode == SPEED_MODE_YIELD {
+                car.trace.yield_zone_steps += 1;
+            }
             let mut w = Writer::default();
             w.typed_f64(car.x.v_mps);
             b.set(id::SET_VEHICLE, id::VAR_SPEED, &car.id, &w);
+            car.set_speed = Some((car.x.v_mps, car.x, grade));
             car.x = r.next;
         }
         if !b.is_empty() {
@@ -1421,6 +1501,26 @@ fn run_loop(
         }
     }
     Ok(res)
+}
+
+/// A plant step from `x` without traction, braking (friction) so that the
+/// speed ends at `v_target_mps` where the road load alone does not slow
+/// the car that much: the step of a car SUMO held.
+fn hold_step(
+    plant: &Plant,
+    x: &PlantState,
+    v_target_mps: f64,
+    grade_rad: f64,
+    dt: f64,
+) -> crate::models::PlantStep {
+    let m = plant.vehicle.params.mass_kg;
+    let f = m * (x.v_mps - v_target_mps) / dt - plant.vehicle.road_load_n(x.v_mps, grade_rad);
+    let u = PlantInput {
+        t_front_nm: 0.0,
+        t_rear_nm: 0.0,
+        brake_n: f.max(0.0),
+    };
+    plant.step(x, &u, grade_rad, dt)
 }
 
 /// Whether `plan`, driven on the plant from `x` (at the plan's start) on a
@@ -1650,7 +1750,7 @@ fn oracle_lookahead(
     let mut b = Batch::new();
     for &i in &active {
         let mut w = Writer::default();
-        w.typed_i32(0);
+        w.typed_i32(cars[i].speed_mode);
         b.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, &cars[i].id, &w);
     }
     if !b.is_empty() {

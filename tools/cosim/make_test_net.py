@@ -89,6 +89,7 @@ ROUTES = """  <route id="through" edges="W_J1 J1_J2 J2_E"/>
   <route id="right2" edges="W_J1 J1_J2 J2_S2"/>
   <route id="side1" edges="S1_J1 J1_N1"/>
   <route id="side2" edges="N2_J2 J2_S2"/>
+  <route id="left1" edges="N1_J1 J1_J2 J2_E"/>
 """
 
 # Cross traffic so that the actuated J2 extends and the fixed-time J1 matters.
@@ -110,6 +111,18 @@ SCENARIOS = {
     # front of the ego to turn at J1)
     "cutin.rou.xml": """  <vehicle id="ego" type="car" route="through" depart="5" departLane="0" departPos="0" departSpeed="13"/>
   <vehicle id="cutter" type="car" route="right1" depart="5" departLane="1" departPos="25" departSpeed="13"/>
+""",
+    # The ego comes south from N1 and turns left (east) at J1 on its
+    # permissive green (link 1, `g` in J1's phase 0, 0-42 s of 90) across a
+    # stream of northbound through cars (link 3, `G`; 1800 veh/h, one
+    # every 2 s: a car that is not held meets one).
+    "left.rou.xml": """  <flow id="oncoming" type="side" route="side1" begin="0" end="60" vehsPerHour="1800" departSpeed="max"/>
+  <vehicle id="ego" type="side" route="left1" depart="8" departSpeed="max"/>
+""",
+    # The ego drives north through J1 (link 3, `G`) while SUMO's left
+    # turners from N1 (link 1, `g`) must yield to it.
+    "leftfoe.rou.xml": """  <flow id="turning" type="side" route="left1" begin="0" end="60" vehsPerHour="900" departSpeed="max"/>
+  <vehicle id="ego" type="side" route="side1" depart="8" departSpeed="max"/>
 """,
     # Mixed traffic for the CLI and the penetration tests.
     "traffic.rou.xml": """  <flow id="main" type="car" route="through" begin="0" end="240" vehsPerHour="600" departLane="best" departSpeed="max"/>

@@ -467,6 +467,7 @@ fn write_single(
         lead_v_mps: f64,
         safety: bool,
         source: ecodrive::mpc::PlanSource,
+        sumo_yield: bool,
     }
     write_csv(
         &dir.join("controlled_steps.csv"),
@@ -482,6 +483,7 @@ fn write_single(
                 lead_v_mps: s.lead_v_mps,
                 safety: s.safety,
                 source: s.source,
+                sumo_yield: s.sumo_yield,
             })
         }),
     )?;
