@@ -215,6 +215,9 @@ pub struct ControlledSummary {
     pub sumo_yield_steps: usize,
     /// Steps driven in a yield zone (SUMO's right-of-way checks on).
     pub yield_zone_steps: usize,
+    /// Steps inside a junction the car yielded in, driven by the clearing
+    /// acceleration instead of the plan.
+    pub junction_clear_steps: usize,
 }
 
 /// The fleet against the baseline.
@@ -476,6 +479,7 @@ pub fn summarize(
             max_sync_error_m: ct.max_sync_error_m,
             sumo_yield_steps: ct.sumo_yield_steps,
             yield_zone_steps: ct.yield_zone_steps,
+            junction_clear_steps: ct.junction_clear_steps,
         });
     }
     let both: Vec<(&VehicleMetrics, &VehicleMetrics)> = vm

@@ -37,7 +37,8 @@ use super::signals::{is_fixed_time, link_state, link_timeline};
 use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
 use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
 use super::yielding::{
-    speed_mode as yield_speed_mode, sumo_held, zone_until, SPEED_MODE_FREE, SPEED_MODE_YIELD,
+    clearing_accel, speed_mode as yield_speed_mode, sumo_held, update_zone, Zone, SPEED_MODE_FREE,
+    SPEED_MODE_YIELD,
 };
 use super::CosimError;
 use crate::config::VehicleConfig;
@@ -278,6 +279,9 @@ pub struct ControlledTrace {
     pub sumo_yield_steps: usize,
     /// Steps driven in a yield zone (SUMO's right-of-way checks on).
     pub yield_zone_steps: usize,
+    /// Steps inside a junction the car yields in, driven by the clearing
+    /// acceleration instead of the plan.
+    pub junction_clear_steps: usize,
     /// Steps in which SUMO did not have the car on the network (teleport).
     pub missing_steps: usize,
 }
@@ -354,8 +358,8 @@ struct Controlled {
     /// Speed set in SUMO for the step that just ended, m/s, the plant's
     /// state at that step's start and the grade it drove, rad.
     set_speed: Option<(f64, PlantState, f64)>,
-    /// Odometer up to which the car is in a yield zone, m.
-    zone_until_m: f64,
+    /// The yield zone the car is in.
+    zone: Option<Zone>,
     /// Speed mode SUMO has for the car.
     speed_mode: i32,
     /// SUMO held the car in the step that just ended.
@@ -885,12 +889,13 @@ fn run_loop(
                             max_sync_error_m: 0.0,
                             sumo_yield_steps: 0,
                             yield_zone_steps: 0,
+                            junction_clear_steps: 0,
                             missing_steps: 0,
                         },
                         obs: None,
                         pred: None,
                         set_speed: None,
-                        zone_until_m: f64::NEG_INFINITY,
+                        zone: None,
                         speed_mode: SPEED_MODE_FREE,
                         held: false,
                     });
@@ -1029,7 +1034,13 @@ fn run_loop(
             let tls = decode_tls(&a, j + 1).map_err(e)?;
             let links: Vec<(f64, char)> = tls.iter().map(|nt| (nt.distance_m, nt.state)).collect();
             if opts.right_of_way {
-                car.zone_until_m = zone_until(car.x.d_m, &links, car.zone_until_m);
+                let zone = update_zone(car.x.d_m, &links, car.zone);
+                if car.zone.is_some() && zone.is_none() {
+                    // through the junction: the controller drives again,
+                    // from a fresh plan
+                    car.force_update = true;
+                }
+                car.zone = zone;
             }
             car.obs = Some(CarObs {
                 slope_rad: s.slope_rad as f64,
@@ -1311,7 +1322,7 @@ fn run_loop(
                     .then(|| p.input_at(t, dt))
                     .flatten()
             });
-            let (source, mut u) = match planned {
+            let (source, u) = match planned {
                 Some(u) => (car.plan.as_ref().map_or(PlanSource::Mpc, |p| p.source), u),
                 None => {
                     let (rear, vl) = if gap.is_finite() {
@@ -1337,6 +1348,26 @@ fn run_loop(
                         ),
                     )
                 }
+            };
+            // inside a junction it yields in, the car clears it briskly
+            // (SUMO's safe speed caps it for the leader and for foes)
+            let clearing = car.zone.is_some_and(|z| z.inside(car.x.d_m));
+            let (source, mut u) = if clearing {
+                let v_des = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
+                let a = clearing_accel(c.a_max_mps2, car.x.v_mps, v_des);
+                let force = plant.vehicle.required_force_n(car.x.v_mps, a, o.slope_rad);
+                let split = plant.drivetrain.rule_split(car.x.v_mps, force);
+                car.trace.junction_clear_steps += 1;
+                (
+                    PlanSource::CarFollowing,
+                    PlantInput {
+                        t_front_nm: split.t_front_nm,
+                        t_rear_nm: split.t_rear_nm,
+                        brake_n: split.brake_n,
+                    },
+                )
+            } else {
+                (source, u)
             };
             if source == PlanSource::CarFollowing {
                 if let Some(a) = red_light_decel(
@@ -1435,7 +1466,7 @@ fn run_loop(
             }
             // SUMO's right-of-way checks in a yield zone (set before the
             // speed, both apply to the coming step)
-            let mode = yield_speed_mode(car.x.d_m, car.zone_until_m);
+            let mode = yield_speed_mode(car.zone);
             if mode != car.speed_mode {
                 let mut w = Writer::default();
                 w.typed_i32(mode);

@@ -31,8 +31,9 @@ pub const ZONE_BEFORE_M: f64 = 100.0;
 pub const ZONE_AFTER_M: f64 = 40.0;
 
 /// Speed below the set one, m/s, from which SUMO is taken to have held the
-/// car (above the rounding of a double sent and read back).
-pub const HOLD_TOLERANCE_MPS: f64 = 1e-3;
+/// car (a double is sent and read back exactly; SUMO's small holds count
+/// too, so that the plant's position stays SUMO's).
+pub const HOLD_TOLERANCE_MPS: f64 = 1e-9;
 
 /// Whether a link state (SUMO's state character) must yield to foes: a
 /// permissive green `g`, or an unsignalised minor link (`m` minor, `s`
@@ -41,27 +42,65 @@ pub fn must_yield(state: char) -> bool {
     matches!(state, 'g' | 'm' | 's' | 'w' | '=' | 'Z')
 }
 
-/// The odometer up to which a car at `odo_m` stays in a yield zone, given
-/// its next links as (distance to the stop line m, state): the end of the
-/// first yielding link within [`ZONE_BEFORE_M`] plus [`ZONE_AFTER_M`], or
-/// `current_until_m` when that is further (a zone already entered is kept
-/// until the car is through).
-pub fn zone_until(odo_m: f64, links: &[(f64, char)], current_until_m: f64) -> f64 {
-    let new = links
-        .iter()
-        .filter(|(dist, st)| *dist >= 0.0 && *dist <= ZONE_BEFORE_M && must_yield(*st))
-        .map(|(dist, _)| odo_m + dist + ZONE_AFTER_M)
-        .fold(f64::NEG_INFINITY, f64::max);
-    new.max(current_until_m)
+/// A yield zone: from [`ZONE_BEFORE_M`] before a yielding link's stop line
+/// to [`ZONE_AFTER_M`] past it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Zone {
+    /// Odometer of the stop line, m.
+    pub stop_m: f64,
 }
 
-/// The speed mode a car at `odo_m` needs, given the end of its yield zone.
-pub fn speed_mode(odo_m: f64, zone_until_m: f64) -> i32 {
-    if odo_m <= zone_until_m {
+impl Zone {
+    /// Odometer where the zone ends, m.
+    pub fn until_m(&self) -> f64 {
+        self.stop_m + ZONE_AFTER_M
+    }
+
+    /// Whether a car at `odo_m` is past the stop line, inside the junction
+    /// (it clears it: [`clearing_accel`]).
+    pub fn inside(&self, odo_m: f64) -> bool {
+        odo_m > self.stop_m && odo_m <= self.until_m()
+    }
+}
+
+/// The zone of a car at `odo_m` after this step, given its zone so far and
+/// its next links as (distance to the stop line m, state): the first
+/// yielding link within [`ZONE_BEFORE_M`] opens a zone (or moves it to a
+/// later junction); a zone entered is kept until the car is through, even
+/// when its link turns protected or is passed; `None` past the zone's end.
+pub fn update_zone(odo_m: f64, links: &[(f64, char)], zone: Option<Zone>) -> Option<Zone> {
+    let next = links
+        .iter()
+        .find(|(dist, st)| *dist >= 0.0 && *dist <= ZONE_BEFORE_M && must_yield(*st))
+        .map(|(dist, _)| Zone {
+            stop_m: odo_m + dist,
+        });
+    match (zone, next) {
+        (Some(z), Some(n)) if n.stop_m <= z.stop_m + 1.0 => Some(z),
+        (_, Some(n)) => Some(n),
+        (Some(z), None) if odo_m <= z.until_m() => Some(z),
+        _ => None,
+    }
+}
+
+/// The speed mode a car needs in `zone`.
+pub fn speed_mode(zone: Option<Zone>) -> i32 {
+    if zone.is_some() {
         SPEED_MODE_YIELD
     } else {
         SPEED_MODE_FREE
     }
+}
+
+/// Acceleration of a car inside a junction it yields in, m/s²: towards
+/// `v_desired_mps` at `a_max_mps2` (free-road IDM term). SUMO accepts a gap
+/// on the assumption that the car then drives like its own model; a car
+/// that crept through at an economical acceleration would still be in the
+/// foes' path when they come. SUMO's safe speed, on in the zone, still caps
+/// it for the vehicle ahead and for foes.
+pub fn clearing_accel(a_max_mps2: f64, v_mps: f64, v_desired_mps: f64) -> f64 {
+    let v0 = v_desired_mps.max(0.1);
+    (a_max_mps2 * (1.0 - (v_mps / v0).powi(4))).max(0.0)
 }
 
 /// Whether SUMO drove the car slower than `set_mps` in the step that just
@@ -79,26 +118,37 @@ mod tests {
         assert!(must_yield('g') && must_yield('m') && must_yield('s'));
         assert!(!must_yield('G') && !must_yield('r') && !must_yield('y') && !must_yield('O'));
         // a protected green does not, a permissive one 60 m ahead does
-        assert_eq!(
-            zone_until(500.0, &[(60.0, 'G')], f64::NEG_INFINITY),
-            f64::NEG_INFINITY
-        );
-        assert_eq!(zone_until(500.0, &[(60.0, 'g')], f64::NEG_INFINITY), 600.0);
+        assert_eq!(update_zone(500.0, &[(60.0, 'G')], None), None);
+        let z = update_zone(500.0, &[(60.0, 'g')], None).unwrap();
+        assert_eq!(z.stop_m, 560.0);
+        assert_eq!(z.until_m(), 600.0);
         // too far ahead: not yet
-        assert_eq!(
-            zone_until(500.0, &[(150.0, 'g')], f64::NEG_INFINITY),
-            f64::NEG_INFINITY
-        );
+        assert_eq!(update_zone(500.0, &[(150.0, 'g')], None), None);
         // a zone entered is kept when the link turns protected or is passed
-        assert_eq!(zone_until(590.0, &[], 600.0), 600.0);
-        assert_eq!(speed_mode(590.0, 600.0), SPEED_MODE_YIELD);
-        assert_eq!(speed_mode(600.5, 600.0), SPEED_MODE_FREE);
+        assert_eq!(update_zone(550.0, &[(10.0, 'G')], Some(z)), Some(z));
+        assert_eq!(update_zone(590.0, &[], Some(z)), Some(z));
+        assert_eq!(speed_mode(Some(z)), SPEED_MODE_YIELD);
+        assert_eq!(update_zone(600.5, &[], Some(z)), None);
+        assert_eq!(speed_mode(None), SPEED_MODE_FREE);
+        // inside the junction: past the stop line, within the zone
+        assert!(!z.inside(559.0) && z.inside(561.0) && !z.inside(601.0));
+        // a yielding link of the next junction moves the zone on
+        let z2 = update_zone(590.0, &[(80.0, 'g')], Some(z)).unwrap();
+        assert_eq!(z2.stop_m, 670.0);
+    }
+
+    #[test]
+    fn clearing_accelerates_at_the_bound_from_a_stop_and_not_beyond_the_speed() {
+        assert_eq!(clearing_accel(3.0, 0.0, 13.9), 3.0);
+        assert!(clearing_accel(3.0, 7.0, 13.9) > 2.5);
+        assert_eq!(clearing_accel(3.0, 14.0, 13.9), 0.0);
     }
 
     #[test]
     fn a_hold_is_a_speed_below_the_set_one() {
         assert!(!sumo_held(10.0, 10.0));
-        assert!(!sumo_held(10.0, 10.0 - 1e-9));
+        assert!(!sumo_held(10.0, 10.0 - 1e-12));
+        assert!(sumo_held(10.0, 10.0 - 1e-6));
         assert!(sumo_held(10.0, 9.5));
         assert!(!sumo_held(10.0, 10.2));
     }
