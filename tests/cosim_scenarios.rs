@@ -409,8 +409,8 @@ fn without_the_right_of_way_the_same_left_turn_collides() {
 
 /// The other side of the same junction: a controlled car drives north
 /// through J1 on `G` while SUMO's left turners from N1 must yield to it
-/// (link 1, `g`). A controlled car still registers its approach at the
-/// junction, so SUMO's drivers see it: no collision.
+/// (link 1, `g`): they judge its approach (it is registered at the
+/// junction whatever its speed mode) and no one collides.
 #[test]
 fn sumos_left_turners_yield_to_a_controlled_through_car() {
     let dir = tempfile::tempdir().unwrap();
@@ -428,5 +428,6 @@ fn sumos_left_turners_yield_to_a_controlled_through_car() {
     );
     assert_eq!(res.collisions, 0, "SUMO counted no collision");
     assert_eq!(ct.red_crossings, 0);
-    assert_eq!(ct.yield_zone_steps, 0, "a `G` link opens no yield zone");
+    assert!(ct.yield_zone_steps > 0, "SUMO's right of way near J1");
+    assert_eq!(ct.junction_clear_steps, 0, "a `G` link is not cleared");
 }

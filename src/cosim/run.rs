@@ -11,7 +11,11 @@
 //!    same vehicles are chosen whatever the order of departures, and a
 //!    larger share controls a superset). A controlled car gets speed mode 0
 //!    (SUMO's car-following, right-of-way and signal checks off; its lane
-//!    changes stay SUMO's) and from then on moves on ecodrive's plant.
+//!    changes stay SUMO's) and from then on moves on ecodrive's plant; in a
+//!    yield zone around each signalised junction SUMO's right of way is on
+//!    ([`super::yielding`]): when SUMO holds the car, the plant follows
+//!    SUMO, and inside a junction whose link must yield (a permissive green
+//!    `g`) the car clears it at the controller's acceleration bound.
 //! 3. For each controlled car, at every MPC update (on the 1 s grid of
 //!    simulation time, at its departure and after a safety release) the
 //!    controller gets everything from SUMO: its leader (`getLeader`, which
@@ -1351,7 +1355,7 @@ fn run_loop(
             };
             // inside a junction it yields in, the car clears it briskly
             // (SUMO's safe speed caps it for the leader and for foes)
-            let clearing = car.zone.is_some_and(|z| z.inside(car.x.d_m));
+            let clearing = car.zone.is_some_and(|z| z.clearing(car.x.d_m));
             let (source, mut u) = if clearing {
                 let v_des = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
                 let a = clearing_accel(c.a_max_mps2, car.x.v_mps, v_des);

@@ -1,17 +1,20 @@
 //! Right of way for controlled cars (docs/COSIM.md, "Safety at junctions").
 //!
 //! A controlled car normally runs in SUMO with speed mode 0: SUMO applies
-//! the speed ecodrive sets and checks nothing. On the approach to a link
-//! that must yield (a permissive green `g`: a turn across opposing traffic,
-//! or an unprioritised movement) and until it is through the junction, it
-//! runs in [`SPEED_MODE_YIELD`] instead: SUMO caps the set speed by its
-//! safe speed, which includes the junction's right of way (foes approaching
-//! the junction and foes already inside it), but neither its red-light
-//! braking (red lights stay the controller's job, and red crossings are
-//! judged on what the controller drove) nor the lane's speed limit (the
-//! controller keeps the legal limit itself). When SUMO drives the car
-//! slower than set ([`sumo_held`]), the plant is brought to SUMO's speed
-//! and position for that step.
+//! the speed ecodrive sets and checks nothing. From [`ZONE_BEFORE_M`]
+//! before a signalised junction's stop line until [`ZONE_AFTER_M`] past it
+//! (a *yield zone*) it runs in [`SPEED_MODE_YIELD`] instead: SUMO caps the
+//! set speed by its safe speed, which includes the junction's right of way
+//! (foes approaching the junction, foes already inside it, a vehicle ahead
+//! that has turned onto another lane of the junction), but neither its
+//! red-light braking (red lights stay the controller's job, and red
+//! crossings are judged on what the controller drove) nor the lane's speed
+//! limit (the controller keeps the legal limit itself). When SUMO drives
+//! the car slower than set ([`sumo_held`]), the plant is brought to SUMO's
+//! speed and position for that step. Inside a junction whose link must
+//! yield (a permissive green `g`: a turn across opposing traffic) the car
+//! clears the junction at the controller's acceleration bound
+//! ([`clearing_accel`]).
 
 /// Speed mode 0: SUMO applies the set speed with no check.
 pub const SPEED_MODE_FREE: i32 = 0;
@@ -42,12 +45,14 @@ pub fn must_yield(state: char) -> bool {
     matches!(state, 'g' | 'm' | 's' | 'w' | '=' | 'Z')
 }
 
-/// A yield zone: from [`ZONE_BEFORE_M`] before a yielding link's stop line
-/// to [`ZONE_AFTER_M`] past it.
+/// A yield zone: from [`ZONE_BEFORE_M`] before a signalised stop line to
+/// [`ZONE_AFTER_M`] past it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Zone {
     /// Odometer of the stop line, m.
     pub stop_m: f64,
+    /// The car's link was seen in a state that must yield ([`must_yield`]).
+    pub permissive: bool,
 }
 
 impl Zone {
@@ -56,27 +61,32 @@ impl Zone {
         self.stop_m + ZONE_AFTER_M
     }
 
-    /// Whether a car at `odo_m` is past the stop line, inside the junction
-    /// (it clears it: [`clearing_accel`]).
-    pub fn inside(&self, odo_m: f64) -> bool {
-        odo_m > self.stop_m && odo_m <= self.until_m()
+    /// Whether a car at `odo_m` is past the stop line of a link that must
+    /// yield, inside the junction (it clears it: [`clearing_accel`]).
+    pub fn clearing(&self, odo_m: f64) -> bool {
+        self.permissive && odo_m > self.stop_m && odo_m <= self.until_m()
     }
 }
 
 /// The zone of a car at `odo_m` after this step, given its zone so far and
-/// its next links as (distance to the stop line m, state): the first
-/// yielding link within [`ZONE_BEFORE_M`] opens a zone (or moves it to a
-/// later junction); a zone entered is kept until the car is through, even
-/// when its link turns protected or is passed; `None` past the zone's end.
+/// its next signalised links as (distance to the stop line m, state): the
+/// first link within [`ZONE_BEFORE_M`] opens a zone (or moves it on to a
+/// later junction); a zone entered is kept until the car is through (the
+/// link is no longer reported once passed); a link seen in a state that
+/// must yield marks its zone permissive for good.
 pub fn update_zone(odo_m: f64, links: &[(f64, char)], zone: Option<Zone>) -> Option<Zone> {
     let next = links
         .iter()
-        .find(|(dist, st)| *dist >= 0.0 && *dist <= ZONE_BEFORE_M && must_yield(*st))
-        .map(|(dist, _)| Zone {
+        .find(|(dist, _)| *dist >= 0.0 && *dist <= ZONE_BEFORE_M)
+        .map(|(dist, st)| Zone {
             stop_m: odo_m + dist,
+            permissive: must_yield(*st),
         });
     match (zone, next) {
-        (Some(z), Some(n)) if n.stop_m <= z.stop_m + 1.0 => Some(z),
+        (Some(z), Some(n)) if n.stop_m <= z.stop_m + 1.0 => Some(Zone {
+            stop_m: n.stop_m,
+            permissive: z.permissive || n.permissive,
+        }),
         (_, Some(n)) => Some(n),
         (Some(z), None) if odo_m <= z.until_m() => Some(z),
         _ => None,
@@ -114,27 +124,35 @@ mod tests {
     use super::*;
 
     #[test]
-    fn only_yielding_links_within_reach_open_a_zone() {
+    fn signals_within_reach_open_a_zone_permissive_ones_mark_it() {
         assert!(must_yield('g') && must_yield('m') && must_yield('s'));
         assert!(!must_yield('G') && !must_yield('r') && !must_yield('y') && !must_yield('O'));
-        // a protected green does not, a permissive one 60 m ahead does
-        assert_eq!(update_zone(500.0, &[(60.0, 'G')], None), None);
+        // a signal 60 m ahead opens a zone; only a `g` makes it permissive
+        let zp = update_zone(500.0, &[(60.0, 'G')], None).unwrap();
+        assert!(!zp.permissive && !zp.clearing(565.0));
         let z = update_zone(500.0, &[(60.0, 'g')], None).unwrap();
         assert_eq!(z.stop_m, 560.0);
         assert_eq!(z.until_m(), 600.0);
+        assert!(z.permissive);
         // too far ahead: not yet
         assert_eq!(update_zone(500.0, &[(150.0, 'g')], None), None);
         // a zone entered is kept when the link turns protected or is passed
         assert_eq!(update_zone(550.0, &[(10.0, 'G')], Some(z)), Some(z));
+        assert!(
+            update_zone(550.0, &[(10.0, 'g')], Some(zp))
+                .unwrap()
+                .permissive
+        );
         assert_eq!(update_zone(590.0, &[], Some(z)), Some(z));
         assert_eq!(speed_mode(Some(z)), SPEED_MODE_YIELD);
         assert_eq!(update_zone(600.5, &[], Some(z)), None);
         assert_eq!(speed_mode(None), SPEED_MODE_FREE);
-        // inside the junction: past the stop line, within the zone
-        assert!(!z.inside(559.0) && z.inside(561.0) && !z.inside(601.0));
-        // a yielding link of the next junction moves the zone on
-        let z2 = update_zone(590.0, &[(80.0, 'g')], Some(z)).unwrap();
+        // clearing: past the stop line, within the zone
+        assert!(!z.clearing(559.0) && z.clearing(561.0) && !z.clearing(601.0));
+        // the next junction's link moves the zone on
+        let z2 = update_zone(590.0, &[(80.0, 'G')], Some(z)).unwrap();
         assert_eq!(z2.stop_m, 670.0);
+        assert!(!z2.permissive);
     }
 
     #[test]
