@@ -360,8 +360,8 @@ struct Controlled {
     /// Prediction for this step's update.
     pred: Option<(Prediction, Option<String>, f64)>,
     /// Speed set in SUMO for the step that just ended, m/s, the plant's
-    /// state at that step's start, the input it drove and the grade, rad.
-    set_speed: Option<(f64, PlantState, PlantInput, f64)>,
+    /// state at that step's start and the grade it drove, rad.
+    set_speed: Option<(f64, PlantState, f64)>,
     /// The yield zone the car is in.
     zone: Option<Zone>,
     /// Speed mode SUMO has for the car.
@@ -1013,14 +1013,12 @@ fn run_loop(
             // brake, nothing recuperated) and is where SUMO put it
             car.held = false;
             let sync = match car.set_speed {
-                Some((set, x_prev, u_prev, grade)) if sumo_held(set, s.v_mps) => {
+                Some((set, x_prev, grade)) if sumo_held(set, s.v_mps) => {
                     car.held = true;
                     car.trace.sumo_yield_steps += 1;
                     let err = (odo - (x_prev.d_m + s.v_mps * dt)).abs();
-                    // the step is driven again with the same torques and
-                    // the friction brake added that brings the speed down
-                    // to SUMO's (nothing recuperated: conservative)
-                    let r = hold_step(plant, &x_prev, &u_prev, car.x.v_mps, s.v_mps, grade, dt);
+                    // the step is driven again to end at SUMO's speed
+                    let r = hold_step(plant, &x_prev, s.v_mps, grade, dt);
                     if let Some(last) = car.trace.steps.last_mut() {
                         last.p_bat_w = r.p_bat_w;
                     }
@@ -1482,7 +1480,7 @@ fn run_loop(
             let mut w = Writer::default();
             w.typed_f64(car.x.v_mps);
             b.set(id::SET_VEHICLE, id::VAR_SPEED, &car.id, &w);
-            car.set_speed = Some((car.x.v_mps, car.x, r.applied, grade));
+            car.set_speed = Some((car.x.v_mps, car.x, grade));
             car.x = r.next;
         }
         if !b.is_empty() {
@@ -1537,22 +1535,35 @@ fn run_loop(
     Ok(res)
 }
 
-/// The plant step from `x` with input `u` (which took the speed to
-/// `v_next_mps`) again, with the friction brake added that ends it at
-/// `v_target_mps` instead: the step of a car SUMO held.
+/// The plant step from `x` driven again so that it ends at SUMO's speed
+/// `v_target_mps` (SUMO held the car): the force that takes the car from
+/// its speed to `v_target_mps` against the road load, as traction split by
+/// the 1:1 rule when positive, as friction braking when negative (nothing
+/// recuperated: conservative). A car that SUMO slows does not push against
+/// the brake, and one that SUMO lets accelerate less than planned spends
+/// what that acceleration costs.
 fn hold_step(
     plant: &Plant,
     x: &PlantState,
-    u: &PlantInput,
-    v_next_mps: f64,
     v_target_mps: f64,
     grade_rad: f64,
     dt: f64,
 ) -> crate::models::PlantStep {
-    let extra = plant.vehicle.params.mass_kg * (v_next_mps - v_target_mps).max(0.0) / dt;
-    let u = PlantInput {
-        brake_n: u.brake_n + extra,
-        ..*u
+    let a = (v_target_mps - x.v_mps) / dt;
+    let force = plant.vehicle.required_force_n(x.v_mps, a, grade_rad);
+    let u = if force >= 0.0 {
+        let split = plant.drivetrain.rule_split(x.v_mps, force);
+        PlantInput {
+            t_front_nm: split.t_front_nm,
+            t_rear_nm: split.t_rear_nm,
+            brake_n: split.brake_n,
+        }
+    } else {
+        PlantInput {
+            t_front_nm: 0.0,
+            t_rear_nm: 0.0,
+            brake_n: -force,
+        }
     };
     plant.step(x, &u, grade_rad, dt)
 }
