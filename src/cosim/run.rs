@@ -1017,16 +1017,23 @@ fn run_loop(
                     car.held = true;
                     car.trace.sumo_yield_steps += 1;
                     let err = (odo - (x_prev.d_m + s.v_mps * dt)).abs();
-                    // the step is driven again to end at SUMO's speed
-                    let r = hold_step(plant, &x_prev, s.v_mps, grade, dt);
-                    if let Some(last) = car.trace.steps.last_mut() {
-                        last.p_bat_w = r.p_bat_w;
+                    if s.v_mps < car.x.v_mps {
+                        // SUMO's speed is below the plant's at the step's
+                        // end: the step is driven again to end at SUMO's
+                        let r = hold_step(plant, &x_prev, s.v_mps, grade, dt);
+                        if let Some(last) = car.trace.steps.last_mut() {
+                            last.p_bat_w = r.p_bat_w;
+                        }
+                        car.x = PlantState {
+                            d_m: odo,
+                            v_mps: r.next.v_mps.min(s.v_mps),
+                            ..r.next
+                        };
+                    } else {
+                        // the plant braked harder than SUMO's cap within
+                        // the step: its step stands, at SUMO's position
+                        car.x.d_m = odo;
                     }
-                    car.x = PlantState {
-                        d_m: odo,
-                        v_mps: r.next.v_mps.min(s.v_mps),
-                        ..r.next
-                    };
                     err
                 }
                 _ => (odo - car.x.d_m).abs(),
