@@ -12,7 +12,9 @@
 //! - [`pair`] — the co-simulation and its baseline run side by side;
 //! - [`state`] — repair of SUMO's saved state before the oracle loads it;
 //! - [`metrics`] — per-vehicle and fleet metrics against the baseline run;
-//! - [`plots`] — the time–space diagram and energy against penetration.
+//! - [`plots`] — the time–space diagram and energy against penetration;
+//! - [`yielding`] — right of way for controlled cars (SUMO's speed mode in
+//!   yield zones, when SUMO held a car).
 
 pub mod metrics;
 pub mod pair;
@@ -24,6 +26,7 @@ pub mod signals;
 pub mod state;
 pub mod sumo;
 pub mod traci;
+pub mod yielding;
 
 pub use pair::run_with_baseline;
 pub use predict::PredictorKind;

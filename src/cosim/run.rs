@@ -11,7 +11,11 @@
 //!    same vehicles are chosen whatever the order of departures, and a
 //!    larger share controls a superset). A controlled car gets speed mode 0
 //!    (SUMO's car-following, right-of-way and signal checks off; its lane
-//!    changes stay SUMO's) and from then on moves on ecodrive's plant.
+//!    changes stay SUMO's) and from then on moves on ecodrive's plant; in a
+//!    yield zone around each signalised junction SUMO's right of way is on
+//!    ([`super::yielding`]): when SUMO holds the car, the plant follows
+//!    SUMO, and inside a junction whose link must yield (a permissive green
+//!    `g`) the car clears it at the controller's acceleration bound.
 //! 3. For each controlled car, at every MPC update (on the 1 s grid of
 //!    simulation time, at its departure and after a safety release) the
 //!    controller gets everything from SUMO: its leader (`getLeader`, which
@@ -36,6 +40,10 @@ use super::predict::{self, LeadNow, PredictorKind};
 use super::signals::{is_fixed_time, link_state, link_timeline};
 use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
 use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
+use super::yielding::{
+    clearing_accel, speed_mode as yield_speed_mode, sumo_held, update_zone, Zone, SPEED_MODE_FREE,
+    SPEED_MODE_YIELD,
+};
 use super::CosimError;
 use crate::config::VehicleConfig;
 use crate::controller::Controller;
@@ -90,6 +98,10 @@ pub struct CosimOptions {
     /// controlled car is made to fail ([`crate::mpc::Fault::SolverFailure`]),
     /// so that the fallback chain drives. `None`: no fault.
     pub fail_updates_from_s: Option<f64>,
+    /// SUMO's right-of-way checks for controlled cars in yield zones
+    /// ([`super::yielding`]); false: speed mode 0 throughout (no car is
+    /// held for a foe; for comparison only).
+    pub right_of_way: bool,
 }
 
 /// The controller's options without the wall-clock cap per solve: the
@@ -120,6 +132,7 @@ impl CosimOptions {
             work_dir,
             leader_look_ahead_m: 250.0,
             fail_updates_from_s: None,
+            right_of_way: true,
         }
     }
 }
@@ -194,6 +207,10 @@ pub struct CarStep {
     pub safety: bool,
     /// Source of the inputs.
     pub source: PlanSource,
+    /// SUMO drove the car slower than set in the step that ended at `t_s`
+    /// (its right of way held it); the plant was brought to SUMO's speed
+    /// and position.
+    pub sumo_yield: bool,
 }
 
 /// A prediction made at an update, kept to measure its error.
@@ -258,8 +275,18 @@ pub struct ControlledTrace {
     pub leader_changes: usize,
     /// Distinct leaders seen at updates.
     pub leaders: Vec<String>,
-    /// Largest |SUMO odometer − plant position| seen, m.
+    /// Largest |SUMO odometer − plant position| seen, m (in a step in
+    /// which SUMO held the car: against the plant's previous position
+    /// advanced at SUMO's speed).
     pub max_sync_error_m: f64,
+    /// Steps in which SUMO drove the car slower than set (it held it for
+    /// the right of way); the plant followed SUMO.
+    pub sumo_yield_steps: usize,
+    /// Steps driven in a yield zone (SUMO's right-of-way checks on).
+    pub yield_zone_steps: usize,
+    /// Steps inside a junction the car yields in, driven by the clearing
+    /// acceleration instead of the plan.
+    pub junction_clear_steps: usize,
     /// Steps in which SUMO did not have the car on the network (teleport).
     pub missing_steps: usize,
 }
@@ -333,6 +360,15 @@ struct Controlled {
     obs: Option<CarObs>,
     /// Prediction for this step's update.
     pred: Option<(Prediction, Option<String>, f64)>,
+    /// Speed set in SUMO for the step that just ended, m/s, the plant's
+    /// state at that step's start and the grade it drove, rad.
+    set_speed: Option<(f64, PlantState, f64)>,
+    /// The yield zone the car is in.
+    zone: Option<Zone>,
+    /// Speed mode SUMO has for the car.
+    speed_mode: i32,
+    /// SUMO held the car in the step that just ended.
+    held: bool,
 }
 
 /// What SUMO says about a controlled car at a step.
@@ -838,7 +874,7 @@ fn run_loop(
                 );
                 if selected && opts.control {
                     let mut w = Writer::default();
-                    w.typed_i32(0);
+                    w.typed_i32(SPEED_MODE_FREE);
                     take.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, v, &w);
                     cars.push(Controlled {
                         id: v.clone(),
@@ -883,10 +919,17 @@ fn run_loop(
                             leader_changes: 0,
                             leaders: Vec::new(),
                             max_sync_error_m: 0.0,
+                            sumo_yield_steps: 0,
+                            yield_zone_steps: 0,
+                            junction_clear_steps: 0,
                             missing_steps: 0,
                         },
                         obs: None,
                         pred: None,
+                        set_speed: None,
+                        zone: None,
+                        speed_mode: SPEED_MODE_FREE,
+                        held: false,
                     });
                 }
             }
@@ -992,16 +1035,58 @@ fn run_loop(
                 };
             }
             let odo = a.f64(j + 2).map_err(e)?;
-            car.trace.max_sync_error_m = car.trace.max_sync_error_m.max((odo - car.x.d_m).abs());
+            // SUMO held the car (its right of way in a yield zone): the
+            // plant follows SUMO, i.e. it braked to SUMO's speed (friction
+            // brake, nothing recuperated) and is where SUMO put it
+            car.held = false;
+            let sync = match car.set_speed {
+                Some((set, x_prev, grade)) if sumo_held(set, s.v_mps) => {
+                    car.held = true;
+                    car.trace.sumo_yield_steps += 1;
+                    let err = (odo - (x_prev.d_m + s.v_mps * dt)).abs();
+                    if s.v_mps < car.x.v_mps {
+                        // SUMO's speed is below the plant's at the step's
+                        // end: the step is driven again to end at SUMO's
+                        let r = hold_step(plant, &x_prev, s.v_mps, grade, dt);
+                        if let Some(last) = car.trace.steps.last_mut() {
+                            last.p_bat_w = r.p_bat_w;
+                        }
+                        car.x = PlantState {
+                            d_m: odo,
+                            v_mps: r.next.v_mps.min(s.v_mps),
+                            ..r.next
+                        };
+                    } else {
+                        // the plant braked harder than SUMO's cap within
+                        // the step: its step stands, at SUMO's position
+                        car.x.d_m = odo;
+                    }
+                    err
+                }
+                _ => (odo - car.x.d_m).abs(),
+            };
+            car.trace.max_sync_error_m = car.trace.max_sync_error_m.max(sync);
+            let tls = decode_tls(&a, j + 1).map_err(e)?;
+            let links: Vec<(f64, char)> = tls.iter().map(|nt| (nt.distance_m, nt.state)).collect();
+            if opts.right_of_way {
+                let zone = update_zone(car.x.d_m, &links, car.zone);
+                if car.zone.is_some() && zone.is_none() {
+                    // through the junction: the controller drives again,
+                    // from a fresh plan
+                    car.force_update = true;
+                }
+                car.zone = zone;
+            }
             car.obs = Some(CarObs {
                 slope_rad: s.slope_rad as f64,
                 leader: decode_leader(&a, j).map_err(e)?,
-                tls: decode_tls(&a, j + 1).map_err(e)?,
+                tls,
             });
         }
         for car in cars.iter_mut() {
             if !ctl_ix.contains_key(car.id.as_str()) {
                 car.obs = None;
+                car.set_speed = None;
                 car.trace.missing_steps += 1;
             }
         }
@@ -1278,7 +1363,7 @@ fn run_loop(
                     .then(|| p.input_at(t, dt))
                     .flatten()
             });
-            let (source, mut u) = match planned {
+            let (source, u) = match planned {
                 Some(u) => (car.plan.as_ref().map_or(PlanSource::Mpc, |p| p.source), u),
                 None => {
                     let (rear, vl) = if gap.is_finite() {
@@ -1304,6 +1389,26 @@ fn run_loop(
                         ),
                     )
                 }
+            };
+            // inside a junction it yields in, the car clears it briskly
+            // (SUMO's safe speed caps it for the leader and for foes)
+            let clearing = car.zone.is_some_and(|z| z.clearing(car.x.d_m));
+            let (source, mut u) = if clearing {
+                let v_des = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
+                let a = clearing_accel(c.a_max_mps2, car.x.v_mps, v_des);
+                let force = plant.vehicle.required_force_n(car.x.v_mps, a, o.slope_rad);
+                let split = plant.drivetrain.rule_split(car.x.v_mps, force);
+                car.trace.junction_clear_steps += 1;
+                (
+                    PlanSource::CarFollowing,
+                    PlantInput {
+                        t_front_nm: split.t_front_nm,
+                        t_rear_nm: split.t_rear_nm,
+                        brake_n: split.brake_n,
+                    },
+                )
+            } else {
+                (source, u)
             };
             if source == PlanSource::CarFollowing {
                 if let Some(a) = red_light_decel(
@@ -1393,15 +1498,29 @@ fn run_loop(
                 lead_v_mps: lead_v,
                 safety,
                 source,
+                sumo_yield: car.held,
             });
             if safety {
                 (car.tf_fb, car.tr_fb) = (r.applied.t_front_nm, r.applied.t_rear_nm);
             } else {
                 (car.tf_fb, car.tr_fb) = (u_plan.t_front_nm, u_plan.t_rear_nm);
             }
+            // SUMO's right-of-way checks in a yield zone (set before the
+            // speed, both apply to the coming step)
+            let mode = yield_speed_mode(car.zone);
+            if mode != car.speed_mode {
+                let mut w = Writer::default();
+                w.typed_i32(mode);
+                b.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, &car.id, &w);
+                car.speed_mode = mode;
+            }
+            if mode == SPEED_MODE_YIELD {
+                car.trace.yield_zone_steps += 1;
+            }
             let mut w = Writer::default();
             w.typed_f64(car.x.v_mps);
             b.set(id::SET_VEHICLE, id::VAR_SPEED, &car.id, &w);
+            car.set_speed = Some((car.x.v_mps, car.x, grade));
             car.x = r.next;
         }
         if !b.is_empty() {
@@ -1454,6 +1573,39 @@ fn run_loop(
         }
     }
     Ok(res)
+}
+
+/// The plant step from `x` driven again so that it ends at SUMO's speed
+/// `v_target_mps` (SUMO held the car): the force that takes the car from
+/// its speed to `v_target_mps` against the road load, as traction split by
+/// the 1:1 rule when positive, as friction braking when negative (nothing
+/// recuperated: conservative). A car that SUMO slows does not push against
+/// the brake, and one that SUMO lets accelerate less than planned spends
+/// what that acceleration costs.
+fn hold_step(
+    plant: &Plant,
+    x: &PlantState,
+    v_target_mps: f64,
+    grade_rad: f64,
+    dt: f64,
+) -> crate::models::PlantStep {
+    let a = (v_target_mps - x.v_mps) / dt;
+    let force = plant.vehicle.required_force_n(x.v_mps, a, grade_rad);
+    let u = if force >= 0.0 {
+        let split = plant.drivetrain.rule_split(x.v_mps, force);
+        PlantInput {
+            t_front_nm: split.t_front_nm,
+            t_rear_nm: split.t_rear_nm,
+            brake_n: split.brake_n,
+        }
+    } else {
+        PlantInput {
+            t_front_nm: 0.0,
+            t_rear_nm: 0.0,
+            brake_n: -force,
+        }
+    };
+    plant.step(x, &u, grade_rad, dt)
 }
 
 /// Whether `plan`, driven on the plant from `x` (at the plan's start) on a
@@ -1647,7 +1799,7 @@ fn oracle_lookahead(
         let mut b = Batch::new();
         for &i in &active {
             let mut w = Writer::default();
-            w.typed_i32(0);
+            w.typed_i32(cars[i].speed_mode);
             b.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, &cars[i].id, &w);
         }
         if !b.is_empty() {
