@@ -49,7 +49,7 @@
 //!
 //! | feature | adds | dependency |
 //! |---|---|---|
-//! | `figures` | every PNG figure (`report::*` plots, `scenario::plot`, `cosim::plots`) | plotters |
+//! | `figures` | every PNG figure (`report::*` plots, `scenario::plot`, `cosim::plots`) | plotters (bitmap backend, no image codecs), png |
 //! | `parquet` | `sweep.parquet` beside `sweep.csv` (`Table::write_parquet`) | parquet (no Arrow) |
 //! | `sumo` | the SUMO importer `scenario::sumo` and the co-simulation `cosim` | quick-xml, clap (the predictor kinds' `ValueEnum`) |
 //!

@@ -72,56 +72,56 @@ pub fn time_space(
         t_lo = res.begin_s;
         t_hi = res.end_s.max(t_lo + 1.0);
     }
-    let root = BitMapBackend::new(path, (1400, 800)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let mut ch = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(t_lo..t_hi, 0.0..y_max * 1.02)
-        .map_err(|e| err(&e))?;
-    ch.configure_mesh()
-        .x_desc("simulation time (s)")
-        .y_desc(format!("position along the route of {reference} (m)"))
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(|e| err(&e))?;
-    let grey = RGBColor(150, 150, 150);
-    let orange = RGBColor(220, 90, 0);
-    let mut first = (true, true);
-    for (ctl, pts) in lines.iter().filter(|l| !l.0) {
-        let s = ch
-            .draw_series(LineSeries::new(pts.iter().copied(), grey.stroke_width(1)))
+    crate::report::render_png(path, (1400, 800), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let mut ch = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d(t_lo..t_hi, 0.0..y_max * 1.02)
             .map_err(|e| err(&e))?;
-        if first.0 && !ctl {
-            s.label("SUMO-driven vehicle").legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(2))
-            });
-            first.0 = false;
-        }
-    }
-    for (_, pts) in lines.iter().filter(|l| l.0) {
-        let s = ch
-            .draw_series(LineSeries::new(pts.iter().copied(), orange.stroke_width(3)))
+        ch.configure_mesh()
+            .x_desc("simulation time (s)")
+            .y_desc(format!("position along the route of {reference} (m)"))
+            .axis_desc_style(("sans-serif", 16))
+            .label_style(("sans-serif", 13))
+            .draw()
             .map_err(|e| err(&e))?;
-        if first.1 {
-            s.label("ecodrive-controlled car").legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], orange.stroke_width(3))
-            });
-            first.1 = false;
+        let grey = RGBColor(150, 150, 150);
+        let orange = RGBColor(220, 90, 0);
+        let mut first = (true, true);
+        for (ctl, pts) in lines.iter().filter(|l| !l.0) {
+            let s = ch
+                .draw_series(LineSeries::new(pts.iter().copied(), grey.stroke_width(1)))
+                .map_err(|e| err(&e))?;
+            if first.0 && !ctl {
+                s.label("SUMO-driven vehicle").legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(2))
+                });
+                first.0 = false;
+            }
         }
-    }
-    ch.configure_series_labels()
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 15))
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))?;
-    Ok(())
+        for (_, pts) in lines.iter().filter(|l| l.0) {
+            let s = ch
+                .draw_series(LineSeries::new(pts.iter().copied(), orange.stroke_width(3)))
+                .map_err(|e| err(&e))?;
+            if first.1 {
+                s.label("ecodrive-controlled car").legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], orange.stroke_width(3))
+                });
+                first.1 = false;
+            }
+        }
+        ch.configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(|e| err(&e))?;
+        Ok(())
+    })
 }
 
 /// One row of the penetration study (means over seeds).
@@ -157,106 +157,106 @@ pub struct PenetrationRow {
 pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
-    let root = BitMapBackend::new(path, (1300, 560)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let (l, r) = root.split_horizontally(720);
-    let vals = rows
-        .iter()
-        .flat_map(|r| {
-            [
-                r.fleet_wh_per_km,
-                r.controlled_wh_per_km,
-                r.uncontrolled_wh_per_km,
-            ]
-        })
-        .filter(|v| v.is_finite());
-    let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-        (a.min(v), b.max(v))
-    });
-    let (lo, hi) = if lo.is_finite() {
-        (lo * 0.9, hi * 1.08)
-    } else {
-        (0.0, 1.0)
-    };
-    let mut ch = ChartBuilder::on(&l)
-        .caption("Energy against CAV penetration", ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(65)
-        .build_cartesian_2d(-0.02..1.02, lo..hi)
-        .map_err(|e| err(&e))?;
-    ch.configure_mesh()
-        .x_desc("share of vehicles controlled by ecodrive")
-        .y_desc("battery energy (Wh/km)")
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(|e| err(&e))?;
-    type Get = fn(&PenetrationRow) -> f64;
-    let series: [(&str, RGBColor, Get); 3] = [
-        ("fleet", BLACK, |r| r.fleet_wh_per_km),
-        ("controlled cars", RGBColor(220, 90, 0), |r| {
-            r.controlled_wh_per_km
-        }),
-        ("SUMO-driven vehicles", RGBColor(20, 60, 200), |r| {
-            r.uncontrolled_wh_per_km
-        }),
-    ];
-    for (name, color, get) in series {
-        let pts: Vec<(f64, f64)> = rows
+    crate::report::render_png(path, (1300, 560), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let (l, r) = root.split_horizontally(720);
+        let vals = rows
             .iter()
-            .map(|r| (r.penetration, get(r)))
+            .flat_map(|r| {
+                [
+                    r.fleet_wh_per_km,
+                    r.controlled_wh_per_km,
+                    r.uncontrolled_wh_per_km,
+                ]
+            })
+            .filter(|v| v.is_finite());
+        let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+        let (lo, hi) = if lo.is_finite() {
+            (lo * 0.9, hi * 1.08)
+        } else {
+            (0.0, 1.0)
+        };
+        let mut ch = ChartBuilder::on(&l)
+            .caption("Energy against CAV penetration", ("sans-serif", 20))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(65)
+            .build_cartesian_2d(-0.02..1.02, lo..hi)
+            .map_err(|e| err(&e))?;
+        ch.configure_mesh()
+            .x_desc("share of vehicles controlled by ecodrive")
+            .y_desc("battery energy (Wh/km)")
+            .axis_desc_style(("sans-serif", 15))
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(|e| err(&e))?;
+        type Get = fn(&PenetrationRow) -> f64;
+        let series: [(&str, RGBColor, Get); 3] = [
+            ("fleet", BLACK, |r| r.fleet_wh_per_km),
+            ("controlled cars", RGBColor(220, 90, 0), |r| {
+                r.controlled_wh_per_km
+            }),
+            ("SUMO-driven vehicles", RGBColor(20, 60, 200), |r| {
+                r.uncontrolled_wh_per_km
+            }),
+        ];
+        for (name, color, get) in series {
+            let pts: Vec<(f64, f64)> = rows
+                .iter()
+                .map(|r| (r.penetration, get(r)))
+                .filter(|p| p.1.is_finite())
+                .collect();
+            ch.draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
+                .map_err(|e| err(&e))?
+                .label(name)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+            ch.draw_series(pts.iter().map(|p| Circle::new(*p, 4, color.filled())))
+                .map_err(|e| err(&e))?;
+        }
+        ch.configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| err(&e))?;
+        let tt: Vec<(f64, f64)> = rows
+            .iter()
+            .map(|r| (r.penetration, r.travel_time_mean_s))
             .filter(|p| p.1.is_finite())
             .collect();
-        ch.draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
-            .map_err(|e| err(&e))?
-            .label(name)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+        let (a, b) = tt
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                (a.min(p.1), b.max(p.1))
             });
-        ch.draw_series(pts.iter().map(|p| Circle::new(*p, 4, color.filled())))
+        let (a, b) = if a.is_finite() {
+            (a * 0.95, b * 1.05)
+        } else {
+            (0.0, 1.0)
+        };
+        let mut ch = ChartBuilder::on(&r)
+            .caption("Mean travel time", ("sans-serif", 20))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(-0.02..1.02, a..b)
             .map_err(|e| err(&e))?;
-    }
-    ch.configure_series_labels()
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(|e| err(&e))?;
-    let tt: Vec<(f64, f64)> = rows
-        .iter()
-        .map(|r| (r.penetration, r.travel_time_mean_s))
-        .filter(|p| p.1.is_finite())
-        .collect();
-    let (a, b) = tt
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p.1), b.max(p.1))
-        });
-    let (a, b) = if a.is_finite() {
-        (a * 0.95, b * 1.05)
-    } else {
-        (0.0, 1.0)
-    };
-    let mut ch = ChartBuilder::on(&r)
-        .caption("Mean travel time", ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(-0.02..1.02, a..b)
-        .map_err(|e| err(&e))?;
-    ch.configure_mesh()
-        .x_desc("share controlled")
-        .y_desc("travel time (s)")
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(|e| err(&e))?;
-    ch.draw_series(LineSeries::new(tt.clone(), BLACK.stroke_width(2)))
-        .map_err(|e| err(&e))?;
-    ch.draw_series(tt.iter().map(|p| Circle::new(*p, 4, BLACK.filled())))
-        .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))?;
-    Ok(())
+        ch.configure_mesh()
+            .x_desc("share controlled")
+            .y_desc("travel time (s)")
+            .axis_desc_style(("sans-serif", 15))
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(|e| err(&e))?;
+        ch.draw_series(LineSeries::new(tt.clone(), BLACK.stroke_width(2)))
+            .map_err(|e| err(&e))?;
+        ch.draw_series(tt.iter().map(|p| Circle::new(*p, 4, BLACK.filled())))
+            .map_err(|e| err(&e))?;
+        Ok(())
+    })
 }

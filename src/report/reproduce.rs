@@ -142,94 +142,88 @@ pub fn markdown(outcomes: &[RunOutcome], wall_s: f64, machine: &str) -> String {
 /// Horizontal bar chart of R_SOC, same-segment saving and R_m per vehicle.
 #[cfg(feature = "figures")]
 pub fn distribution_figure(outcomes: &[RunOutcome], path: &Path) -> Result<(), PlotError> {
-    crate::report::atomic_figure(path, |p| distribution_figure_to(outcomes, p))
-}
-
-#[cfg(feature = "figures")]
-fn distribution_figure_to(outcomes: &[RunOutcome], path: &Path) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
     let mut rows: Vec<&RunOutcome> = outcomes.iter().collect();
     rows.sort_by(|a, b| a.summary.r_soc_pct.total_cmp(&b.summary.r_soc_pct));
     let n = rows.len().max(1);
     let height = (160 + 28 * n) as u32;
-    let root = BitMapBackend::new(path, (1300, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    type Metric = fn(&RunOutcome) -> f64;
-    let series: [(&str, RGBColor, f64, Metric); 3] = [
-        ("R_SOC", RGBColor(200, 60, 20), 0.68, |o| {
-            o.summary.r_soc_pct
-        }),
-        (
-            "same-segment saving (Wh/km)",
-            RGBColor(20, 60, 200),
-            0.40,
-            |o| o.summary.segment_saving_pct,
-        ),
-        ("R_m (split ablation)", RGBColor(0, 140, 60), 0.12, |o| {
-            o.summary.r_m_pct
-        }),
-    ];
-    let all = || {
-        rows.iter()
-            .flat_map(|o| series.iter().map(move |s| (s.3)(o)))
-    };
-    let hi = all().fold(1.0, f64::max) * 1.08;
-    let lo = all().fold(0.0, f64::min) * 1.15;
-    let names: Vec<String> = rows.iter().map(|o| o.summary.scenario.clone()).collect();
-    let mut ch = ChartBuilder::on(&root)
-        .caption(
-            "Benefit of the eco-driving MPC over its lead, per vehicle",
-            ("sans-serif", 22),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(150)
-        .build_cartesian_2d(lo..hi, 0.0..n as f64)
-        .map_err(|e| err(&e))?;
-    ch.configure_mesh()
-        .disable_y_mesh()
-        .disable_y_axis()
-        .y_labels(0)
-        .x_desc("benefit over the lead (%)")
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(|e| err(&e))?;
-    let style =
-        ("sans-serif", 14)
-            .into_font()
-            .color(&BLACK)
-            .pos(plotters::style::text_anchor::Pos::new(
+    crate::report::render_png(path, (1300, height), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        type Metric = fn(&RunOutcome) -> f64;
+        let series: [(&str, RGBColor, f64, Metric); 3] = [
+            ("R_SOC", RGBColor(200, 60, 20), 0.68, |o| {
+                o.summary.r_soc_pct
+            }),
+            (
+                "same-segment saving (Wh/km)",
+                RGBColor(20, 60, 200),
+                0.40,
+                |o| o.summary.segment_saving_pct,
+            ),
+            ("R_m (split ablation)", RGBColor(0, 140, 60), 0.12, |o| {
+                o.summary.r_m_pct
+            }),
+        ];
+        let all = || {
+            rows.iter()
+                .flat_map(|o| series.iter().map(move |s| (s.3)(o)))
+        };
+        let hi = all().fold(1.0, f64::max) * 1.08;
+        let lo = all().fold(0.0, f64::min) * 1.15;
+        let names: Vec<String> = rows.iter().map(|o| o.summary.scenario.clone()).collect();
+        let mut ch = ChartBuilder::on(&root)
+            .caption(
+                "Benefit of the eco-driving MPC over its lead, per vehicle",
+                ("sans-serif", 22),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(150)
+            .build_cartesian_2d(lo..hi, 0.0..n as f64)
+            .map_err(|e| err(&e))?;
+        ch.configure_mesh()
+            .disable_y_mesh()
+            .disable_y_axis()
+            .y_labels(0)
+            .x_desc("benefit over the lead (%)")
+            .axis_desc_style(("sans-serif", 16))
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(|e| err(&e))?;
+        let style = ("sans-serif", 14).into_font().color(&BLACK).pos(
+            plotters::style::text_anchor::Pos::new(
                 plotters::style::text_anchor::HPos::Right,
                 plotters::style::text_anchor::VPos::Center,
-            ));
-    for (i, name) in names.iter().enumerate() {
-        let (x, y) = ch.backend_coord(&(lo, i as f64 + 0.5));
-        root.draw_text(name, &style, (x - 8, y))
+            ),
+        );
+        for (i, name) in names.iter().enumerate() {
+            let (x, y) = ch.backend_coord(&(lo, i as f64 + 0.5));
+            root.draw_text(name, &style, (x - 8, y))
+                .map_err(|e| err(&e))?;
+        }
+        for (label, c, off, f) in series {
+            ch.draw_series(rows.iter().enumerate().map(|(i, o)| {
+                let y = i as f64 + off;
+                let x = f(o);
+                Rectangle::new(
+                    [(0.0_f64.min(x), y), (0.0_f64.max(x), y + 0.25)],
+                    c.filled(),
+                )
+            }))
+            .map_err(|e| err(&e))?
+            .label(label)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.filled()));
+        }
+        ch.configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.9))
+            .border_style(RGBColor(150, 150, 150))
+            .label_font(("sans-serif", 15))
+            .draw()
             .map_err(|e| err(&e))?;
-    }
-    for (label, c, off, f) in series {
-        ch.draw_series(rows.iter().enumerate().map(|(i, o)| {
-            let y = i as f64 + off;
-            let x = f(o);
-            Rectangle::new(
-                [(0.0_f64.min(x), y), (0.0_f64.max(x), y + 0.25)],
-                c.filled(),
-            )
-        }))
-        .map_err(|e| err(&e))?
-        .label(label)
-        .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], c.filled()));
-    }
-    ch.configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.9))
-        .border_style(RGBColor(150, 150, 150))
-        .label_font(("sans-serif", 15))
-        .draw()
-        .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))
+        Ok(())
+    })
 }
 
 /// Markdown of the noise study: per configuration R_SOC statistics beside
@@ -299,147 +293,141 @@ pub fn noise_figure(
     ideal_r_soc_pct: Option<f64>,
     path: &Path,
 ) -> Result<(), PlotError> {
-    crate::report::atomic_figure(path, |p| noise_figure_to(table, ideal_r_soc_pct, p))
-}
-
-#[cfg(feature = "figures")]
-fn noise_figure_to(
-    table: &crate::study::sweep::Table,
-    ideal_r_soc_pct: Option<f64>,
-    path: &Path,
-) -> Result<(), PlotError> {
     use crate::study::sweep::reference_noise_configs;
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
-    let root = BitMapBackend::new(path, (1500, 650)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let panels = root.split_evenly((1, 2));
-    let groups = table.group_stats();
-    let sig = table.f64s("sigma_mps2");
-    let mu = table.f64s("mu_mps2");
-    let ps = table.f64s("phase_s");
-    let r = table.f64s("r_soc_pct");
-    let all_r: Vec<f64> = r.iter().copied().chain(ideal_r_soc_pct).collect();
-    let lo = all_r.iter().copied().fold(0.0, f64::min) - 2.0;
-    let hi = all_r.iter().copied().fold(20.0, f64::max) + 2.0;
-    let refs = reference_noise_configs();
-    for (pi, panel) in panels.iter().enumerate() {
-        let by_sigma = pi == 0;
-        // Points on this panel's axis: (x, group).
-        let on_axis = |s: f64, m: f64, p: f64| {
-            if by_sigma {
-                (m == 0.0 && p == 0.0).then_some(s)
-            } else {
-                (s == 0.0 && m == 0.0).then_some(p)
-            }
-        };
-        let xmax = if by_sigma { 3.3 } else { 5.5 };
-        let mut ch = ChartBuilder::on(panel)
-            .caption(
+    crate::report::render_png(path, (1500, 650), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let panels = root.split_evenly((1, 2));
+        let groups = table.group_stats();
+        let sig = table.f64s("sigma_mps2");
+        let mu = table.f64s("mu_mps2");
+        let ps = table.f64s("phase_s");
+        let r = table.f64s("r_soc_pct");
+        let all_r: Vec<f64> = r.iter().copied().chain(ideal_r_soc_pct).collect();
+        let lo = all_r.iter().copied().fold(0.0, f64::min) - 2.0;
+        let hi = all_r.iter().copied().fold(20.0, f64::max) + 2.0;
+        let refs = reference_noise_configs();
+        for (pi, panel) in panels.iter().enumerate() {
+            let by_sigma = pi == 0;
+            // Points on this panel's axis: (x, group).
+            let on_axis = |s: f64, m: f64, p: f64| {
                 if by_sigma {
-                    "R_SOC against acceleration noise σ (μ = 0)"
+                    (m == 0.0 && p == 0.0).then_some(s)
                 } else {
-                    "R_SOC against phase-shift window P_s"
-                },
-                ("sans-serif", 20),
-            )
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(-0.1..xmax, lo..hi)
-            .map_err(|e| err(&e))?;
-        ch.configure_mesh()
-            .x_desc(if by_sigma { "σ (m/s²)" } else { "P_s (s)" })
-            .y_desc("R_SOC (%)")
-            .axis_desc_style(("sans-serif", 16))
-            .label_style(("sans-serif", 13))
-            .draw()
-            .map_err(|e| err(&e))?;
-        // Every run.
-        ch.draw_series((0..r.len()).filter_map(|i| {
-            on_axis(sig[i], mu[i], ps[i])
-                .map(|x| Circle::new((x, r[i]), 3, RGBColor(120, 120, 200).mix(0.5).filled()))
-        }))
-        .map_err(|e| err(&e))?
-        .label("each run")
-        .legend(|(x, y)| Circle::new((x + 9, y), 3, RGBColor(120, 120, 200).filled()));
-        // Mean line and p5–p95 bars.
-        let mut pts: Vec<(f64, f64, f64, f64)> = groups
-            .iter()
-            .filter_map(|g| {
-                on_axis(g.sigma_mps2, g.mu_mps2, g.phase_s)
-                    .map(|x| (x, g.r_soc.mean, g.r_soc.p5, g.r_soc.p95))
-            })
-            .collect();
-        if let Some(i) = ideal_r_soc_pct {
-            pts.push((0.0, i, i, i));
-        }
-        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let blue = RGBColor(20, 60, 200);
-        ch.draw_series(pts.iter().map(|&(x, _, p5, p95)| {
-            PathElement::new(vec![(x, p5), (x, p95)], blue.stroke_width(3))
-        }))
-        .map_err(|e| err(&e))?
-        .label("p5–p95")
-        .legend(move |(x, y)| {
-            PathElement::new(vec![(x + 9, y - 6), (x + 9, y + 6)], blue.stroke_width(3))
-        });
-        ch.draw_series(LineSeries::new(
-            pts.iter().map(|&(x, m, _, _)| (x, m)),
-            blue.stroke_width(2),
-        ))
-        .map_err(|e| err(&e))?
-        .label("mean (σ=0 / P_s=0: ideal V2X)")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], blue.stroke_width(2)));
-        // The reference's single draws.
-        let red = RGBColor(200, 30, 30);
-        let ref_pts: Vec<(f64, f64)> = refs
-            .iter()
-            .filter_map(|(c, rv)| Some((on_axis(c.sigma_mps2, c.mu_mps2, c.phase_s)?, (*rv)?)))
-            .chain(std::iter::once((0.0, 18.65)))
-            .collect();
-        ch.draw_series(
-            ref_pts
-                .iter()
-                .map(|&(x, y)| TriangleMarker::new((x, y), 8, red.filled())),
-        )
-        .map_err(|e| err(&e))?
-        .label("reference (one draw)")
-        .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, red.filled()));
-        // Off-axis configurations (μ ≠ 0 or combined), at their σ or P_s.
-        let green = RGBColor(0, 140, 60);
-        let off: Vec<(f64, f64, String)> = groups
-            .iter()
-            .filter(|g| on_axis(g.sigma_mps2, g.mu_mps2, g.phase_s).is_none())
-            .filter(|g| {
-                if by_sigma {
-                    g.sigma_mps2 > 0.0
-                } else {
-                    g.phase_s > 0.0
+                    (s == 0.0 && m == 0.0).then_some(p)
                 }
-            })
-            .map(|g| {
-                let x = if by_sigma { g.sigma_mps2 } else { g.phase_s };
-                (x, g.r_soc.mean, g.noise.clone())
-            })
-            .collect();
-        ch.draw_series(off.iter().map(|(x, y, l)| {
-            EmptyElement::at((*x, *y))
-                + Cross::new((0, 0), 6, green.stroke_width(2))
-                + Text::new(l.clone(), (6, -14), ("sans-serif", 12))
-        }))
-        .map_err(|e| err(&e))?
-        .label("other configurations (mean)")
-        .legend(move |(x, y)| Cross::new((x + 9, y), 5, green.stroke_width(2)));
-        ch.configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(150, 150, 150))
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(|e| err(&e))?;
-    }
-    root.present().map_err(|e| err(&e))
+            };
+            let xmax = if by_sigma { 3.3 } else { 5.5 };
+            let mut ch = ChartBuilder::on(panel)
+                .caption(
+                    if by_sigma {
+                        "R_SOC against acceleration noise σ (μ = 0)"
+                    } else {
+                        "R_SOC against phase-shift window P_s"
+                    },
+                    ("sans-serif", 20),
+                )
+                .margin(15)
+                .x_label_area_size(45)
+                .y_label_area_size(60)
+                .build_cartesian_2d(-0.1..xmax, lo..hi)
+                .map_err(|e| err(&e))?;
+            ch.configure_mesh()
+                .x_desc(if by_sigma { "σ (m/s²)" } else { "P_s (s)" })
+                .y_desc("R_SOC (%)")
+                .axis_desc_style(("sans-serif", 16))
+                .label_style(("sans-serif", 13))
+                .draw()
+                .map_err(|e| err(&e))?;
+            // Every run.
+            ch.draw_series((0..r.len()).filter_map(|i| {
+                on_axis(sig[i], mu[i], ps[i])
+                    .map(|x| Circle::new((x, r[i]), 3, RGBColor(120, 120, 200).mix(0.5).filled()))
+            }))
+            .map_err(|e| err(&e))?
+            .label("each run")
+            .legend(|(x, y)| Circle::new((x + 9, y), 3, RGBColor(120, 120, 200).filled()));
+            // Mean line and p5–p95 bars.
+            let mut pts: Vec<(f64, f64, f64, f64)> = groups
+                .iter()
+                .filter_map(|g| {
+                    on_axis(g.sigma_mps2, g.mu_mps2, g.phase_s)
+                        .map(|x| (x, g.r_soc.mean, g.r_soc.p5, g.r_soc.p95))
+                })
+                .collect();
+            if let Some(i) = ideal_r_soc_pct {
+                pts.push((0.0, i, i, i));
+            }
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let blue = RGBColor(20, 60, 200);
+            ch.draw_series(pts.iter().map(|&(x, _, p5, p95)| {
+                PathElement::new(vec![(x, p5), (x, p95)], blue.stroke_width(3))
+            }))
+            .map_err(|e| err(&e))?
+            .label("p5–p95")
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x + 9, y - 6), (x + 9, y + 6)], blue.stroke_width(3))
+            });
+            ch.draw_series(LineSeries::new(
+                pts.iter().map(|&(x, m, _, _)| (x, m)),
+                blue.stroke_width(2),
+            ))
+            .map_err(|e| err(&e))?
+            .label("mean (σ=0 / P_s=0: ideal V2X)")
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], blue.stroke_width(2))
+            });
+            // The reference's single draws.
+            let red = RGBColor(200, 30, 30);
+            let ref_pts: Vec<(f64, f64)> = refs
+                .iter()
+                .filter_map(|(c, rv)| Some((on_axis(c.sigma_mps2, c.mu_mps2, c.phase_s)?, (*rv)?)))
+                .chain(std::iter::once((0.0, 18.65)))
+                .collect();
+            ch.draw_series(
+                ref_pts
+                    .iter()
+                    .map(|&(x, y)| TriangleMarker::new((x, y), 8, red.filled())),
+            )
+            .map_err(|e| err(&e))?
+            .label("reference (one draw)")
+            .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, red.filled()));
+            // Off-axis configurations (μ ≠ 0 or combined), at their σ or P_s.
+            let green = RGBColor(0, 140, 60);
+            let off: Vec<(f64, f64, String)> = groups
+                .iter()
+                .filter(|g| on_axis(g.sigma_mps2, g.mu_mps2, g.phase_s).is_none())
+                .filter(|g| {
+                    if by_sigma {
+                        g.sigma_mps2 > 0.0
+                    } else {
+                        g.phase_s > 0.0
+                    }
+                })
+                .map(|g| {
+                    let x = if by_sigma { g.sigma_mps2 } else { g.phase_s };
+                    (x, g.r_soc.mean, g.noise.clone())
+                })
+                .collect();
+            ch.draw_series(off.iter().map(|(x, y, l)| {
+                EmptyElement::at((*x, *y))
+                    + Cross::new((0, 0), 6, green.stroke_width(2))
+                    + Text::new(l.clone(), (6, -14), ("sans-serif", 12))
+            }))
+            .map_err(|e| err(&e))?
+            .label("other configurations (mean)")
+            .legend(move |(x, y)| Cross::new((x + 9, y), 5, green.stroke_width(2)));
+            ch.configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .background_style(WHITE.mix(0.9))
+                .border_style(RGBColor(150, 150, 150))
+                .label_font(("sans-serif", 13))
+                .draw()
+                .map_err(|e| err(&e))?;
+        }
+        Ok(())
+    })
 }
 
 /// Predicted lead speed over one horizon under each noise type (draws of
@@ -447,18 +435,6 @@ fn noise_figure_to(
 /// `t0_s` where the lead's speed varies most over the horizon.
 #[cfg(feature = "figures")]
 pub fn prediction_figure(
-    sc: &crate::scenario::Scenario,
-    n: usize,
-    dt_s: f64,
-    draws: usize,
-    seed: u64,
-    path: &Path,
-) -> Result<(), PlotError> {
-    crate::report::atomic_figure(path, |p| prediction_figure_to(sc, n, dt_s, draws, seed, p))
-}
-
-#[cfg(feature = "figures")]
-fn prediction_figure_to(
     sc: &crate::scenario::Scenario,
     n: usize,
     dt_s: f64,
@@ -540,62 +516,63 @@ fn prediction_figure_to(
         .chain(truth.v_mps.iter().copied())
         .fold(1.0, f64::max)
         * 1.05;
-    let root = BitMapBackend::new(path, (1500, 1000)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let panels = root.split_evenly((2, 2));
-    for (panel, ((title, _), ps)) in panels.iter().zip(cases.iter().zip(&preds)) {
-        let mut ch = ChartBuilder::on(panel)
-            .caption(
-                format!("{title} — {} from t = {t0:.0} s", sc.name),
-                ("sans-serif", 18),
-            )
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(55)
-            .build_cartesian_2d(0.0..horizon, 0.0..vmax)
-            .map_err(|e| err(&e))?;
-        ch.configure_mesh()
-            .x_desc("horizon time (s)")
-            .y_desc("predicted lead speed (m/s)")
-            .axis_desc_style(("sans-serif", 14))
-            .label_style(("sans-serif", 12))
-            .draw()
-            .map_err(|e| err(&e))?;
-        for (i, p) in ps.iter().enumerate() {
-            let s = ch
-                .draw_series(LineSeries::new(
-                    p.v_mps
-                        .iter()
-                        .enumerate()
-                        .map(|(k, &v)| (k as f64 * dt_s, v)),
-                    RGBColor(30, 110, 220).mix(0.45).stroke_width(1),
-                ))
+    crate::report::render_png(path, (1500, 1000), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let panels = root.split_evenly((2, 2));
+        for (panel, ((title, _), ps)) in panels.iter().zip(cases.iter().zip(&preds)) {
+            let mut ch = ChartBuilder::on(panel)
+                .caption(
+                    format!("{title} — {} from t = {t0:.0} s", sc.name),
+                    ("sans-serif", 18),
+                )
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(55)
+                .build_cartesian_2d(0.0..horizon, 0.0..vmax)
                 .map_err(|e| err(&e))?;
-            if i == 0 {
-                s.label(format!("{draws} noisy predictions (one per update seed)"))
-                    .legend(|(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], RGBColor(30, 110, 220))
-                    });
+            ch.configure_mesh()
+                .x_desc("horizon time (s)")
+                .y_desc("predicted lead speed (m/s)")
+                .axis_desc_style(("sans-serif", 14))
+                .label_style(("sans-serif", 12))
+                .draw()
+                .map_err(|e| err(&e))?;
+            for (i, p) in ps.iter().enumerate() {
+                let s = ch
+                    .draw_series(LineSeries::new(
+                        p.v_mps
+                            .iter()
+                            .enumerate()
+                            .map(|(k, &v)| (k as f64 * dt_s, v)),
+                        RGBColor(30, 110, 220).mix(0.45).stroke_width(1),
+                    ))
+                    .map_err(|e| err(&e))?;
+                if i == 0 {
+                    s.label(format!("{draws} noisy predictions (one per update seed)"))
+                        .legend(|(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 18, y)], RGBColor(30, 110, 220))
+                        });
+                }
             }
+            ch.draw_series(LineSeries::new(
+                truth
+                    .v_mps
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &v)| (k as f64 * dt_s, v)),
+                BLACK.stroke_width(3),
+            ))
+            .map_err(|e| err(&e))?
+            .label("truth (ideal V2X)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(3)));
+            ch.configure_series_labels()
+                .position(SeriesLabelPosition::LowerLeft)
+                .background_style(WHITE.mix(0.9))
+                .border_style(RGBColor(150, 150, 150))
+                .label_font(("sans-serif", 13))
+                .draw()
+                .map_err(|e| err(&e))?;
         }
-        ch.draw_series(LineSeries::new(
-            truth
-                .v_mps
-                .iter()
-                .enumerate()
-                .map(|(k, &v)| (k as f64 * dt_s, v)),
-            BLACK.stroke_width(3),
-        ))
-        .map_err(|e| err(&e))?
-        .label("truth (ideal V2X)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(3)));
-        ch.configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(150, 150, 150))
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(|e| err(&e))?;
-    }
-    root.present().map_err(|e| err(&e))
+        Ok(())
+    })
 }

@@ -148,187 +148,190 @@ pub fn draw_signal_bars(
 
 fn time_space(sc: &Scenario, res: &SimResult, path: &Path) -> Result<(), PlotError> {
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
-    let root = BitMapBackend::new(path, (1400, 800)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let t_max = res.steps.last().map_or(1.0, |s| s.t_s).max(1.0);
-    let lo = res
-        .steps
-        .iter()
-        .map(|s| s.ego_d_m)
-        .fold(f64::INFINITY, f64::min);
-    let hi = res
-        .steps
-        .iter()
-        .map(|s| s.lead_d_m)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let pad = 0.02 * (hi - lo).max(10.0);
-    let mut ch = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "{}: time–space diagram (ego MPC vs lead; signal state at each stop line)",
-                sc.name
-            ),
-            ("sans-serif", 22),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(80)
-        .build_cartesian_2d(0.0..t_max, (lo - pad)..(hi + pad))
-        .map_err(|e| err(&e))?;
-    ch.configure_mesh()
-        .x_desc("time t (s)")
-        .y_desc("position along route d (m)")
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(|e| err(&e))?;
-    let h = 0.005 * (hi - lo + 2.0 * pad);
-    draw_signal_bars(&mut ch, sc, t_max, h, path)?;
-    ch.draw_series(LineSeries::new(
-        res.steps.iter().map(|s| (s.t_s, s.lead_rear_m)),
-        LEAD.stroke_width(2),
-    ))
-    .map_err(|e| err(&e))?
-    .label("lead rear bumper")
-    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], LEAD.stroke_width(2)));
-    ch.draw_series(LineSeries::new(
-        res.steps.iter().map(|s| (s.t_s, s.ego_d_m)),
-        EGO.stroke_width(2),
-    ))
-    .map_err(|e| err(&e))?
-    .label("ego front bumper (MPC)")
-    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], EGO.stroke_width(2)));
-    ch.configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.9))
-        .border_style(RGBColor(150, 150, 150))
-        .label_font(("sans-serif", 15))
-        .draw()
-        .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))
+    crate::report::render_png(path, (1400, 800), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let t_max = res.steps.last().map_or(1.0, |s| s.t_s).max(1.0);
+        let lo = res
+            .steps
+            .iter()
+            .map(|s| s.ego_d_m)
+            .fold(f64::INFINITY, f64::min);
+        let hi = res
+            .steps
+            .iter()
+            .map(|s| s.lead_d_m)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let pad = 0.02 * (hi - lo).max(10.0);
+        let mut ch = ChartBuilder::on(&root)
+            .caption(
+                format!(
+                    "{}: time–space diagram (ego MPC vs lead; signal state at each stop line)",
+                    sc.name
+                ),
+                ("sans-serif", 22),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..t_max, (lo - pad)..(hi + pad))
+            .map_err(|e| err(&e))?;
+        ch.configure_mesh()
+            .x_desc("time t (s)")
+            .y_desc("position along route d (m)")
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(|e| err(&e))?;
+        let h = 0.005 * (hi - lo + 2.0 * pad);
+        draw_signal_bars(&mut ch, sc, t_max, h, path)?;
+        ch.draw_series(LineSeries::new(
+            res.steps.iter().map(|s| (s.t_s, s.lead_rear_m)),
+            LEAD.stroke_width(2),
+        ))
+        .map_err(|e| err(&e))?
+        .label("lead rear bumper")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], LEAD.stroke_width(2)));
+        ch.draw_series(LineSeries::new(
+            res.steps.iter().map(|s| (s.t_s, s.ego_d_m)),
+            EGO.stroke_width(2),
+        ))
+        .map_err(|e| err(&e))?
+        .label("ego front bumper (MPC)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], EGO.stroke_width(2)));
+        ch.configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.9))
+            .border_style(RGBColor(150, 150, 150))
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(|e| err(&e))?;
+        Ok(())
+    })
 }
 
 fn states(sc: &Scenario, res: &SimResult, path: &Path) -> Result<(), PlotError> {
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
-    let root = BitMapBackend::new(path, (1400, 1300)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let (title, body) = root.split_vertically(40);
-    title
-        .draw_text(
-            &format!("{}: states, ego (MPC) vs lead", sc.name),
-            &("sans-serif", 22).into_font().color(&BLACK),
-            (20, 10),
-        )
-        .map_err(|e| err(&e))?;
-    let panels = body.split_evenly((4, 1));
-    let t_max = res.steps.last().map_or(1.0, |s| s.t_s).max(1.0);
-    let st = &res.steps;
-    let p = |f: &dyn Fn(&crate::sim::StepRecord) -> f64| {
-        st.iter().map(|s| (s.t_s, f(s))).collect::<Vec<_>>()
-    };
-    line_panel(
-        &panels[0],
-        path,
-        "speed",
-        "v (m/s)",
-        t_max,
-        &[
-            line("lead", LEAD, false, p(&|s| s.lead_v_mps)),
-            line("ego", EGO, false, p(&|s| s.ego_v_mps)),
-        ],
-    )?;
-    line_panel(
-        &panels[1],
-        path,
-        "bumper gap lead rear − ego front",
-        "gap (m)",
-        t_max,
-        &[line("gap", EGO, false, p(&|s| s.gap_m))],
-    )?;
-    line_panel(
-        &panels[2],
-        path,
-        "acceleration",
-        "a (m/s²)",
-        t_max,
-        &[
-            line("lead", LEAD, false, p(&|s| s.lead_a_mps2)),
-            line("ego", EGO, false, p(&|s| s.ego_a_mps2)),
-        ],
-    )?;
-    // Lead SOC from its rule-based baseline is in the summary; show the ego's.
-    line_panel(
-        &panels[3],
-        path,
-        "battery state of charge",
-        "SOC (-)",
-        t_max,
-        &[line("ego", EGO, false, p(&|s| s.ego_soc))],
-    )?;
-    root.present().map_err(|e| err(&e))
+    crate::report::render_png(path, (1400, 1300), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let (title, body) = root.split_vertically(40);
+        title
+            .draw_text(
+                &format!("{}: states, ego (MPC) vs lead", sc.name),
+                &("sans-serif", 22).into_font().color(&BLACK),
+                (20, 10),
+            )
+            .map_err(|e| err(&e))?;
+        let panels = body.split_evenly((4, 1));
+        let t_max = res.steps.last().map_or(1.0, |s| s.t_s).max(1.0);
+        let st = &res.steps;
+        let p = |f: &dyn Fn(&crate::sim::StepRecord) -> f64| {
+            st.iter().map(|s| (s.t_s, f(s))).collect::<Vec<_>>()
+        };
+        line_panel(
+            &panels[0],
+            path,
+            "speed",
+            "v (m/s)",
+            t_max,
+            &[
+                line("lead", LEAD, false, p(&|s| s.lead_v_mps)),
+                line("ego", EGO, false, p(&|s| s.ego_v_mps)),
+            ],
+        )?;
+        line_panel(
+            &panels[1],
+            path,
+            "bumper gap lead rear − ego front",
+            "gap (m)",
+            t_max,
+            &[line("gap", EGO, false, p(&|s| s.gap_m))],
+        )?;
+        line_panel(
+            &panels[2],
+            path,
+            "acceleration",
+            "a (m/s²)",
+            t_max,
+            &[
+                line("lead", LEAD, false, p(&|s| s.lead_a_mps2)),
+                line("ego", EGO, false, p(&|s| s.ego_a_mps2)),
+            ],
+        )?;
+        // Lead SOC from its rule-based baseline is in the summary; show the ego's.
+        line_panel(
+            &panels[3],
+            path,
+            "battery state of charge",
+            "SOC (-)",
+            t_max,
+            &[line("ego", EGO, false, p(&|s| s.ego_soc))],
+        )?;
+        Ok(())
+    })
 }
 
 fn powertrain(sc: &Scenario, res: &SimResult, path: &Path) -> Result<(), PlotError> {
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
-    let root = BitMapBackend::new(path, (1400, 1100)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let (title, body) = root.split_vertically(40);
-    title
-        .draw_text(
-            &format!("{}: ego powertrain", sc.name),
-            &("sans-serif", 22).into_font().color(&BLACK),
-            (20, 10),
-        )
-        .map_err(|e| err(&e))?;
-    let panels = body.split_evenly((3, 1));
-    let t_max = res.steps.last().map_or(1.0, |s| s.t_s).max(1.0);
-    let st = &res.steps;
-    let p = |f: &dyn Fn(&crate::sim::StepRecord) -> f64| {
-        st.iter().map(|s| (s.t_s, f(s))).collect::<Vec<_>>()
-    };
-    let front = RGBColor(120, 40, 160);
-    let rear = RGBColor(0, 140, 140);
-    line_panel(
-        &panels[0],
-        path,
-        "motor torques (applied = re-split on the plant maps; planned = OCP split)",
-        "T (N·m)",
-        t_max,
-        &[
-            line("front applied", front, false, p(&|s| s.t_front_nm)),
-            line("rear applied", rear, false, p(&|s| s.t_rear_nm)),
-            line(
-                "front planned",
-                front.mix(0.6).to_rgba().into_rgb(),
-                true,
-                p(&|s| s.t_front_plan_nm),
-            ),
-            line("rear planned", rear, true, p(&|s| s.t_rear_plan_nm)),
-        ],
-    )?;
-    line_panel(
-        &panels[1],
-        path,
-        "friction brake force",
-        "F_b (kN)",
-        t_max,
-        &[line(
-            "brake",
-            RGBColor(90, 90, 90),
-            false,
-            p(&|s| s.brake_n / 1000.0),
-        )],
-    )?;
-    line_panel(
-        &panels[2],
-        path,
-        "battery power (positive = discharge)",
-        "P_bat (kW)",
-        t_max,
-        &[line("battery", EGO, false, p(&|s| s.p_bat_w / 1000.0))],
-    )?;
-    root.present().map_err(|e| err(&e))
+    crate::report::render_png(path, (1400, 1100), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let (title, body) = root.split_vertically(40);
+        title
+            .draw_text(
+                &format!("{}: ego powertrain", sc.name),
+                &("sans-serif", 22).into_font().color(&BLACK),
+                (20, 10),
+            )
+            .map_err(|e| err(&e))?;
+        let panels = body.split_evenly((3, 1));
+        let t_max = res.steps.last().map_or(1.0, |s| s.t_s).max(1.0);
+        let st = &res.steps;
+        let p = |f: &dyn Fn(&crate::sim::StepRecord) -> f64| {
+            st.iter().map(|s| (s.t_s, f(s))).collect::<Vec<_>>()
+        };
+        let front = RGBColor(120, 40, 160);
+        let rear = RGBColor(0, 140, 140);
+        line_panel(
+            &panels[0],
+            path,
+            "motor torques (applied = re-split on the plant maps; planned = OCP split)",
+            "T (N·m)",
+            t_max,
+            &[
+                line("front applied", front, false, p(&|s| s.t_front_nm)),
+                line("rear applied", rear, false, p(&|s| s.t_rear_nm)),
+                line(
+                    "front planned",
+                    front.mix(0.6).to_rgba().into_rgb(),
+                    true,
+                    p(&|s| s.t_front_plan_nm),
+                ),
+                line("rear planned", rear, true, p(&|s| s.t_rear_plan_nm)),
+            ],
+        )?;
+        line_panel(
+            &panels[1],
+            path,
+            "friction brake force",
+            "F_b (kN)",
+            t_max,
+            &[line(
+                "brake",
+                RGBColor(90, 90, 90),
+                false,
+                p(&|s| s.brake_n / 1000.0),
+            )],
+        )?;
+        line_panel(
+            &panels[2],
+            path,
+            "battery power (positive = discharge)",
+            "P_bat (kW)",
+            t_max,
+            &[line("battery", EGO, false, p(&|s| s.p_bat_w / 1000.0))],
+        )?;
+        Ok(())
+    })
 }
 
 trait IntoRgb {
@@ -349,10 +352,9 @@ pub fn draw_all(
     dir: &Path,
 ) -> Result<(), PlotError> {
     init_fonts();
-    use super::atomic_figure;
-    atomic_figure(&dir.join("time_space.png"), |p| time_space(sc, res, p))?;
-    atomic_figure(&dir.join("states.png"), |p| states(sc, res, p))?;
-    atomic_figure(&dir.join("powertrain.png"), |p| powertrain(sc, res, p))?;
+    time_space(sc, res, &dir.join("time_space.png"))?;
+    states(sc, res, &dir.join("states.png"))?;
+    powertrain(sc, res, &dir.join("powertrain.png"))?;
     let d = &plant.drivetrain;
     let w_reach = res
         .steps

@@ -27,124 +27,125 @@ const COLOURS: [RGBColor; 8] = [
 pub fn thermal_figure(rows: &[ThermalRow], path: &Path) -> Result<(), PlotError> {
     init_fonts();
     let err = |e: &dyn std::fmt::Display| PlotError::new(path, e);
-    let root = BitMapBackend::new(path, (1800, 640)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let (title, body) = root.split_vertically(40);
-    title
+    crate::report::render_png(path, (1800, 640), |root| {
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let (title, body) = root.split_vertically(40);
+        title
         .draw_text(
             "Battery temperature study: ego MPC (solid) and lead 1:1 rule (dashed), pack soaked at the ambient",
             &("sans-serif", 20).into_font().color(&BLACK),
             (20, 10),
         )
         .map_err(|e| err(&e))?;
-    let panels = body.split_evenly((1, 3));
-    let mut names: Vec<String> = Vec::new();
-    for r in rows {
-        if !names.contains(&r.scenario) {
-            names.push(r.scenario.clone());
-        }
-    }
-    let t_lo = rows
-        .iter()
-        .map(|r| r.ambient_c)
-        .fold(f64::INFINITY, f64::min)
-        - 3.0;
-    let t_hi = rows
-        .iter()
-        .map(|r| r.ambient_c)
-        .fold(f64::NEG_INFINITY, f64::max)
-        + 3.0;
-    type Get = fn(&ThermalRow) -> f64;
-    let specs: [(&str, &str, Get, Option<Get>); 3] = [
-        (
-            "Energy from the cells per km (terminal + I²R)",
-            "Wh/km",
-            |r| r.ego_chemical_wh_per_km,
-            Some(|r| r.lead_chemical_wh_per_km),
-        ),
-        (
-            "Regenerated share of the braking energy",
-            "%",
-            |r| r.ego_regen_pct,
-            Some(|r| r.lead_regen_pct),
-        ),
-        ("R_SOC of the ego over its lead", "%", |r| r.r_soc_pct, None),
-    ];
-    for (pi, (panel, (caption, unit, ego, lead))) in panels.iter().zip(specs).enumerate() {
-        let vals: Vec<f64> = rows
-            .iter()
-            .flat_map(|r| std::iter::once(ego(r)).chain(lead.map(|l| l(r))))
-            .filter(|v| v.is_finite())
-            .collect();
-        let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let pad = ((hi - lo) * 0.08).max(1.0);
-        let mut ch = ChartBuilder::on(panel)
-            .caption(caption, ("sans-serif", 18))
-            .margin(12)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(t_lo..t_hi, (lo - pad)..(hi + pad))
-            .map_err(|e| err(&e))?;
-        ch.configure_mesh()
-            .x_desc("ambient temperature (°C)")
-            .y_desc(unit)
-            .axis_desc_style(("sans-serif", 15))
-            .label_style(("sans-serif", 13))
-            .draw()
-            .map_err(|e| err(&e))?;
-        for (i, name) in names.iter().enumerate() {
-            let c = COLOURS[i % COLOURS.len()];
-            let pts = |f: Get| -> Vec<(f64, f64)> {
-                rows.iter()
-                    .filter(|r| &r.scenario == name)
-                    .map(|r| (r.ambient_c, f(r)))
-                    .filter(|p| p.1.is_finite())
-                    .collect()
-            };
-            let e = pts(ego);
-            ch.draw_series(LineSeries::new(e.clone(), c.stroke_width(2)))
-                .map_err(|er| err(&er))?
-                .label(name.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                });
-            ch.draw_series(e.iter().map(|&p| Circle::new(p, 4, c.filled())))
-                .map_err(|er| err(&er))?;
-            if let Some(l) = lead {
-                let lp = pts(l);
-                for w in lp.windows(2) {
-                    // dashed: short segments along each leg
-                    let (a, b) = (w[0], w[1]);
-                    for k in 0..10 {
-                        let s0 = k as f64 / 10.0;
-                        let s1 = s0 + 0.05;
-                        let p = |s: f64| (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1));
-                        ch.draw_series(std::iter::once(PathElement::new(
-                            vec![p(s0), p(s1)],
-                            c.stroke_width(2),
-                        )))
-                        .map_err(|er| err(&er))?;
-                    }
-                }
-                ch.draw_series(lp.iter().map(|&p| TriangleMarker::new(p, 4, c.filled())))
-                    .map_err(|er| err(&er))?;
+        let panels = body.split_evenly((1, 3));
+        let mut names: Vec<String> = Vec::new();
+        for r in rows {
+            if !names.contains(&r.scenario) {
+                names.push(r.scenario.clone());
             }
         }
-        if pi != 1 {
-            // one legend (same colours in every panel), where the middle
-            // panel has room
-            continue;
+        let t_lo = rows
+            .iter()
+            .map(|r| r.ambient_c)
+            .fold(f64::INFINITY, f64::min)
+            - 3.0;
+        let t_hi = rows
+            .iter()
+            .map(|r| r.ambient_c)
+            .fold(f64::NEG_INFINITY, f64::max)
+            + 3.0;
+        type Get = fn(&ThermalRow) -> f64;
+        let specs: [(&str, &str, Get, Option<Get>); 3] = [
+            (
+                "Energy from the cells per km (terminal + I²R)",
+                "Wh/km",
+                |r| r.ego_chemical_wh_per_km,
+                Some(|r| r.lead_chemical_wh_per_km),
+            ),
+            (
+                "Regenerated share of the braking energy",
+                "%",
+                |r| r.ego_regen_pct,
+                Some(|r| r.lead_regen_pct),
+            ),
+            ("R_SOC of the ego over its lead", "%", |r| r.r_soc_pct, None),
+        ];
+        for (pi, (panel, (caption, unit, ego, lead))) in panels.iter().zip(specs).enumerate() {
+            let vals: Vec<f64> = rows
+                .iter()
+                .flat_map(|r| std::iter::once(ego(r)).chain(lead.map(|l| l(r))))
+                .filter(|v| v.is_finite())
+                .collect();
+            let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let pad = ((hi - lo) * 0.08).max(1.0);
+            let mut ch = ChartBuilder::on(panel)
+                .caption(caption, ("sans-serif", 18))
+                .margin(12)
+                .x_label_area_size(45)
+                .y_label_area_size(60)
+                .build_cartesian_2d(t_lo..t_hi, (lo - pad)..(hi + pad))
+                .map_err(|e| err(&e))?;
+            ch.configure_mesh()
+                .x_desc("ambient temperature (°C)")
+                .y_desc(unit)
+                .axis_desc_style(("sans-serif", 15))
+                .label_style(("sans-serif", 13))
+                .draw()
+                .map_err(|e| err(&e))?;
+            for (i, name) in names.iter().enumerate() {
+                let c = COLOURS[i % COLOURS.len()];
+                let pts = |f: Get| -> Vec<(f64, f64)> {
+                    rows.iter()
+                        .filter(|r| &r.scenario == name)
+                        .map(|r| (r.ambient_c, f(r)))
+                        .filter(|p| p.1.is_finite())
+                        .collect()
+                };
+                let e = pts(ego);
+                ch.draw_series(LineSeries::new(e.clone(), c.stroke_width(2)))
+                    .map_err(|er| err(&er))?
+                    .label(name.as_str())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                    });
+                ch.draw_series(e.iter().map(|&p| Circle::new(p, 4, c.filled())))
+                    .map_err(|er| err(&er))?;
+                if let Some(l) = lead {
+                    let lp = pts(l);
+                    for w in lp.windows(2) {
+                        // dashed: short segments along each leg
+                        let (a, b) = (w[0], w[1]);
+                        for k in 0..10 {
+                            let s0 = k as f64 / 10.0;
+                            let s1 = s0 + 0.05;
+                            let p = |s: f64| (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1));
+                            ch.draw_series(std::iter::once(PathElement::new(
+                                vec![p(s0), p(s1)],
+                                c.stroke_width(2),
+                            )))
+                            .map_err(|er| err(&er))?;
+                        }
+                    }
+                    ch.draw_series(lp.iter().map(|&p| TriangleMarker::new(p, 4, c.filled())))
+                        .map_err(|er| err(&er))?;
+                }
+            }
+            if pi != 1 {
+                // one legend (same colours in every panel), where the middle
+                // panel has room
+                continue;
+            }
+            ch.configure_series_labels()
+                .position(SeriesLabelPosition::LowerRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(150, 150, 150))
+                .label_font(("sans-serif", 13))
+                .draw()
+                .map_err(|e| err(&e))?;
         }
-        ch.configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(150, 150, 150))
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(|e| err(&e))?;
-    }
-    root.present().map_err(|e| err(&e))
+        Ok(())
+    })
 }
 
 /// Markdown table of the rows.
