@@ -51,7 +51,7 @@
 //! |---|---|---|
 //! | `figures` | every PNG figure (`report::*` plots, `scenario::plot`, `cosim::plots`) | plotters (bitmap backend, no image codecs), png |
 //! | `parquet` | `sweep.parquet` beside `sweep.csv` (`Table::write_parquet`) | parquet (no Arrow) |
-//! | `sumo` | the SUMO importer `scenario::sumo` and the co-simulation `cosim` | quick-xml, clap (the predictor kinds' `ValueEnum`) |
+//! | `sumo` | the SUMO importer `scenario::sumo` and the co-simulation `cosim` | quick-xml |
 //!
 //! The solver alone is the `ecodrive-solver` crate (no dependency but
 //! `thiserror`); the `ecodrive` command-line tool is the `ecodrive-cli`

@@ -11,7 +11,7 @@ use crate::scenario::{Signal, SignalState};
 use serde::Serialize;
 
 /// Which predictor the controlled cars use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum PredictorKind {
     /// SUMO simulates one horizon ahead from a saved state (the controlled

@@ -9,6 +9,37 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+/// The lead predictor as named on the command line: one value per
+/// [`PredictorKind`] of the library, same names, same descriptions (the
+/// library does not depend on clap).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Predictor {
+    /// SUMO simulates one horizon ahead from a saved state (the controlled
+    /// cars following their current plans), the lead is recorded, the
+    /// state restored: the ideal prediction inside a live run.
+    Oracle,
+    /// The lead keeps its current speed.
+    ConstantSpeed,
+    /// The lead keeps its current acceleration (never reversing).
+    ConstantAccel,
+    /// The lead follows a car-following law (IDM) behind its own leader
+    /// (at that leader's current speed) and stops for signals that will
+    /// not be green when it gets there.
+    Model,
+}
+
+impl Predictor {
+    /// The library's predictor of this name.
+    pub fn kind(self) -> PredictorKind {
+        match self {
+            Self::Oracle => PredictorKind::Oracle,
+            Self::ConstantSpeed => PredictorKind::ConstantSpeed,
+            Self::ConstantAccel => PredictorKind::ConstantAccel,
+            Self::Model => PredictorKind::Model,
+        }
+    }
+}
+
 /// Arguments of `ecodrive cosim`.
 #[derive(Debug, clap::Args)]
 pub struct CosimArgs {
@@ -39,7 +70,7 @@ pub struct CosimArgs {
     pub controlled_type: String,
     /// Lead predictor.
     #[arg(long, value_enum, default_value = "constant-accel")]
-    pub predictor: PredictorKind,
+    pub predictor: Predictor,
     /// SUMO seed (and the seed of the controlled-vehicle draw).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -272,7 +303,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
     base_opts.until_s = args.until;
     base_opts.ego = args.ego.clone();
     base_opts.controlled_type = Some(args.controlled_type.clone());
-    base_opts.predictor = args.predictor;
+    base_opts.predictor = args.predictor.kind();
     let study = args.penetration.len() > 1 || args.seeds > 1;
     if !study {
         let p = args.penetration.first().copied().unwrap_or(0.0);
@@ -288,7 +319,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
             &plant,
             &res,
             &base,
-            args.predictor.as_str(),
+            args.predictor.kind().as_str(),
             args.seed,
             p,
         );
@@ -322,13 +353,28 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
             o.seed = seed;
             o.penetration = p;
             if p == 0.0 && args.ego.is_empty() {
-                let (sm, _, _) =
-                    summarize(cfg, &plant, &base, &base, args.predictor.as_str(), seed, p);
+                let (sm, _, _) = summarize(
+                    cfg,
+                    &plant,
+                    &base,
+                    &base,
+                    args.predictor.kind().as_str(),
+                    seed,
+                    p,
+                );
                 per_seed.push((p, seed, sm));
                 continue;
             }
             let res = one_run(&car, &o, &format!("seed {seed}: {:.0} %", 100.0 * p))?;
-            let (sm, _, _) = summarize(cfg, &plant, &res, &base, args.predictor.as_str(), seed, p);
+            let (sm, _, _) = summarize(
+                cfg,
+                &plant,
+                &res,
+                &base,
+                args.predictor.kind().as_str(),
+                seed,
+                p,
+            );
             eprintln!(
                 "seed {seed} penetration {:>5.1} %: {} controlled, fleet {:.1} Wh/km (baseline {:.1}), collisions {}, red crossings {}",
                 100.0 * p,
@@ -385,7 +431,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
     let _ = writeln!(
         md,
         "Predictor `{}`, seeds {}…{}, controlled type `{}`.\n",
-        args.predictor.as_str(),
+        args.predictor.kind().as_str(),
         args.seed,
         args.seed + args.seeds - 1,
         args.controlled_type
@@ -559,4 +605,29 @@ fn print_summary(s: &Summary) {
         "timing       wall {:.1} s, TraCI {:.3} ms/step, MPC {:.1} s, oracle {:.1} s",
         s.timing.wall_s, s.timing.traci_per_step_ms, s.timing.mpc_s, s.timing.oracle_s
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Predictor, PredictorKind};
+    use clap::ValueEnum;
+
+    /// Every command-line predictor names the library's predictor of the
+    /// same name, and every library predictor has one (the match below is
+    /// exhaustive: a new kind does not compile until it is offered here).
+    #[test]
+    fn command_line_predictors_are_the_library_kinds() {
+        let back = |k: PredictorKind| match k {
+            PredictorKind::Oracle => Predictor::Oracle,
+            PredictorKind::ConstantSpeed => Predictor::ConstantSpeed,
+            PredictorKind::ConstantAccel => Predictor::ConstantAccel,
+            PredictorKind::Model => Predictor::Model,
+        };
+        for &p in Predictor::value_variants() {
+            let name = p.to_possible_value().unwrap().get_name().to_string();
+            assert_eq!(name, p.kind().as_str());
+            assert_eq!(back(p.kind()), p);
+            assert_eq!(Predictor::from_str(&name, false).unwrap(), p);
+        }
+    }
 }
