@@ -70,6 +70,22 @@ pub type Canvas<'a> =
 ///
 /// The PNG is 8-bit RGB, encoded by the `png` crate with fast compression
 /// and adaptive filtering (the settings of the `image` crate's encoder).
+///
+/// ```
+/// use ecodrive::report::{render_png, PlotError};
+/// use plotters::prelude::*;
+///
+/// let dir = tempfile::tempdir().unwrap();
+/// let path = dir.path().join("square.png");
+/// render_png(&path, (120, 80), |root| {
+///     let err = |e: &dyn std::fmt::Display| PlotError::new(&path, e);
+///     root.fill(&WHITE).map_err(|e| err(&e))?;
+///     root.draw(&Rectangle::new([(20, 20), (60, 60)], BLUE.filled()))
+///         .map_err(|e| err(&e))
+/// })?;
+/// assert!(std::fs::metadata(&path)?.len() > 0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[cfg(feature = "figures")]
 pub fn render_png(
     path: &std::path::Path,
