@@ -91,6 +91,11 @@ pub struct CosimArgs {
     /// Skip the figures.
     #[arg(long)]
     pub no_figures: bool,
+    /// Controlled cars keep speed mode 0 everywhere: no yield zones at
+    /// signalised junctions, so SUMO never holds them (and they do not
+    /// yield on a permissive green: docs/COSIM.md, "Safety at junctions").
+    #[arg(long)]
+    pub no_yield_zones: bool,
 }
 
 fn inputs(a: &CosimArgs) -> anyhow::Result<SumoInputs> {
@@ -306,6 +311,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
     base_opts.ego = args.ego.clone();
     base_opts.controlled_type = Some(args.controlled_type.clone());
     base_opts.predictor = args.predictor.kind();
+    base_opts.right_of_way = !args.no_yield_zones;
     let study = args.penetration.len() > 1 || args.seeds > 1;
     if !study {
         let p = args.penetration.first().copied().unwrap_or(0.0);
@@ -453,18 +459,36 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
     );
     let _ = writeln!(md, "| penetration | controlled | fleet Wh/km | controlled Wh/km | SUMO-driven Wh/km | travel time s | stops/veh | arrived | collisions | red crossings | teleports |");
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
+    // A mean over the seeds: a whole number (one seed) without decimals;
+    // none at all ("–": no controlled or no SUMO-driven car) as a dash.
+    let mean = |x: f64, decimals: usize| {
+        if !x.is_finite() {
+            "–".to_string()
+        } else if (x - x.round()).abs() < 1e-9 && decimals <= 1 {
+            format!("{x:.0}")
+        } else {
+            format!("{x:.decimals$}")
+        }
+    };
+    let value = |x: f64, decimals: usize| {
+        if x.is_finite() {
+            format!("{x:.decimals$}")
+        } else {
+            "–".to_string()
+        }
+    };
     for r in &rows {
         let _ = writeln!(
             md,
-            "| {:.0} % | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {} | {} | {} |",
+            "| {:.0} % | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             100.0 * r.penetration,
-            r.controlled,
-            r.fleet_wh_per_km,
-            r.controlled_wh_per_km,
-            r.uncontrolled_wh_per_km,
-            r.travel_time_mean_s,
-            r.stops_mean,
-            r.arrived,
+            mean(r.controlled, 1),
+            value(r.fleet_wh_per_km, 1),
+            value(r.controlled_wh_per_km, 1),
+            value(r.uncontrolled_wh_per_km, 1),
+            value(r.travel_time_mean_s, 1),
+            value(r.stops_mean, 2),
+            mean(r.arrived, 1),
             r.collisions,
             r.red_crossings,
             r.teleports
