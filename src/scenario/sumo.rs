@@ -580,27 +580,56 @@ impl Network {
     }
 
     /// Fewest-arc lane path from `from` to any lane of `targets`
-    /// (excluding `from`), breadth first over the connections.
+    /// (excluding `from`), breadth first over the connections, only
+    /// through the junction (internal lanes and lane changes).
     fn path_to_any(&self, from: usize, targets: &[usize]) -> Option<Vec<(usize, Arc)>> {
-        if targets.contains(&from) {
+        // a junction is crossed in a handful of arcs; the bound keeps a
+        // disconnected route from searching the whole network
+        self.search(
+            from,
+            |x| targets.contains(&x),
+            |to, arc| self.lanes[to].id.starts_with(':') || arc.lateral,
+            5_000,
+        )
+    }
+
+    /// Shortest lane path `from → to` (excluding `from`), as arcs.
+    fn path(&self, from: usize, to: usize) -> Option<Vec<(usize, Arc)>> {
+        // bound the search: 0.1 s records skip at most a few lanes
+        self.search(from, |x| x == to, |_, _| true, 19_999)
+    }
+
+    /// Breadth-first lane search from `from` to the first lane for which
+    /// `is_target` holds, continuing only through lanes (reached by an
+    /// arc) that `expand` accepts, visiting at most `max_visits` lanes: the
+    /// path as arcs (excluding `from`).
+    fn search(
+        &self,
+        from: usize,
+        is_target: impl Fn(usize) -> bool,
+        expand: impl Fn(usize, &Arc) -> bool,
+        max_visits: usize,
+    ) -> Option<Vec<(usize, Arc)>> {
+        if is_target(from) {
             return Some(Vec::new());
         }
         let mut prev: HashMap<usize, (usize, Arc)> = HashMap::new();
         let mut seen = vec![false; self.lanes.len()];
         seen[from] = true;
         let mut q = VecDeque::from([from]);
-        // a junction is crossed in a handful of arcs; the bound keeps a
-        // disconnected route from searching the whole network
-        let mut budget = 5_000usize;
+        let mut visits = 0usize;
         while let Some(x) = q.pop_front() {
-            budget = budget.checked_sub(1)?;
+            if visits == max_visits {
+                return None;
+            }
+            visits += 1;
             for arc in &self.arcs[x] {
                 if seen[arc.to] {
                     continue;
                 }
                 seen[arc.to] = true;
                 prev.insert(arc.to, (x, *arc));
-                if targets.contains(&arc.to) {
+                if is_target(arc.to) {
                     let mut out = Vec::new();
                     let mut y = arc.to;
                     while y != from {
@@ -611,49 +640,9 @@ impl Network {
                     out.reverse();
                     return Some(out);
                 }
-                // only through the junction: internal lanes and lane changes
-                if self.lanes[arc.to].id.starts_with(':') || arc.lateral {
+                if expand(arc.to, arc) {
                     q.push_back(arc.to);
                 }
-            }
-        }
-        None
-    }
-
-    /// Shortest lane path `from → to` (excluding `from`), as arcs.
-    fn path(&self, from: usize, to: usize) -> Option<Vec<(usize, Arc)>> {
-        if from == to {
-            return Some(Vec::new());
-        }
-        let mut prev: HashMap<usize, (usize, Arc)> = HashMap::new();
-        let mut q = VecDeque::from([from]);
-        let mut seen = vec![false; self.lanes.len()];
-        seen[from] = true;
-        // bound the search: 0.1 s records skip at most a few lanes
-        let mut budget = 20_000usize;
-        while let Some(x) = q.pop_front() {
-            budget = budget.saturating_sub(1);
-            if budget == 0 {
-                break;
-            }
-            for arc in &self.arcs[x] {
-                if seen[arc.to] {
-                    continue;
-                }
-                seen[arc.to] = true;
-                prev.insert(arc.to, (x, *arc));
-                if arc.to == to {
-                    let mut out = Vec::new();
-                    let mut y = to;
-                    while y != from {
-                        let (p, a) = prev[&y];
-                        out.push((p, a));
-                        y = p;
-                    }
-                    out.reverse();
-                    return Some(out);
-                }
-                q.push_back(arc.to);
             }
         }
         None
