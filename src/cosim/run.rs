@@ -49,7 +49,7 @@ use crate::config::VehicleConfig;
 use crate::controller::Controller;
 use crate::models::{Plant, PlantInput, PlantState};
 use crate::mpc::build::Measured;
-use crate::mpc::fallback::car_following_input_towards;
+use crate::mpc::fallback::car_following_input;
 use crate::mpc::prediction::Prediction;
 use crate::mpc::{Mpc, MpcOptions, Plan, PlanSource, UpdateRecord};
 use crate::scenario::sumo::Network;
@@ -1373,12 +1373,10 @@ fn run_loop(
                     };
                     // the law aims at the lane's limit (at most the
                     // preset's top speed)
-                    let v_desired = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
                     (
                         PlanSource::CarFollowing,
-                        car_following_input_towards(
+                        car_following_input(
                             cfg,
-                            v_desired,
                             plant,
                             &car.sc.road(),
                             t,
@@ -1397,15 +1395,10 @@ fn run_loop(
                 let v_des = car.sc.speed_limit_at(car.x.d_m).min(c.v_max_mps);
                 let a = clearing_accel(c.a_max_mps2, car.x.v_mps, v_des);
                 let force = plant.vehicle.required_force_n(car.x.v_mps, a, o.slope_rad);
-                let split = plant.drivetrain.rule_split(car.x.v_mps, force);
                 car.trace.junction_clear_steps += 1;
                 (
                     PlanSource::CarFollowing,
-                    PlantInput {
-                        t_front_nm: split.t_front_nm,
-                        t_rear_nm: split.t_rear_nm,
-                        brake_n: split.brake_n,
-                    },
+                    plant.drivetrain.rule_split(car.x.v_mps, force).into(),
                 )
             } else {
                 (source, u)
@@ -1592,12 +1585,7 @@ fn hold_step(
     let a = (v_target_mps - x.v_mps) / dt;
     let force = plant.vehicle.required_force_n(x.v_mps, a, grade_rad);
     let u = if force >= 0.0 {
-        let split = plant.drivetrain.rule_split(x.v_mps, force);
-        PlantInput {
-            t_front_nm: split.t_front_nm,
-            t_rear_nm: split.t_rear_nm,
-            brake_n: split.brake_n,
-        }
+        plant.drivetrain.rule_split(x.v_mps, force).into()
     } else {
         PlantInput {
             t_front_nm: 0.0,

@@ -67,6 +67,18 @@ pub struct PlantInput {
     pub brake_n: f64,
 }
 
+impl From<super::drivetrain::Split> for PlantInput {
+    /// The torques and brake force of a split (what it could not deliver,
+    /// `unmet_n`, is not an input).
+    fn from(s: super::drivetrain::Split) -> Self {
+        Self {
+            t_front_nm: s.t_front_nm,
+            t_rear_nm: s.t_rear_nm,
+            brake_n: s.brake_n,
+        }
+    }
+}
+
 /// Result of one plant step.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct PlantStep {

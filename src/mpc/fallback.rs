@@ -52,34 +52,7 @@ pub fn car_following_input(
     lead_rear_m: f64,
     v_lead_mps: f64,
 ) -> PlantInput {
-    let v_desired = cfg.controller.v_max_mps.min(road.speed_limit_at(d_m));
-    car_following_input_towards(
-        cfg,
-        v_desired,
-        plant,
-        road,
-        t_s,
-        d_m,
-        v_mps,
-        lead_rear_m,
-        v_lead_mps,
-    )
-}
-
-/// [`car_following_input`] aiming at the desired speed `v_desired_mps`
-/// (m/s), e.g. a lane's limit below the preset's top speed.
-#[allow(clippy::too_many_arguments)]
-pub fn car_following_input_towards(
-    cfg: &VehicleConfig,
-    v_desired_mps: f64,
-    plant: &Plant,
-    road: &Road,
-    t_s: f64,
-    d_m: f64,
-    v_mps: f64,
-    lead_rear_m: f64,
-    v_lead_mps: f64,
-) -> PlantInput {
+    let v_desired_mps = cfg.controller.v_max_mps.min(road.speed_limit_at(d_m));
     let mut a = idm_accel_towards(cfg, v_desired_mps, v_mps, lead_rear_m - d_m, v_lead_mps);
     // A stop line ahead that is not green, and that the car can still stop
     // before at the controller's deceleration bound, acts as a stopped car.
@@ -113,12 +86,7 @@ pub fn car_following_input_towards(
             brake_n: -force,
         };
     }
-    let split = plant.drivetrain.rule_split(v_mps, force);
-    PlantInput {
-        t_front_nm: split.t_front_nm,
-        t_rear_nm: split.t_rear_nm,
-        brake_n: split.brake_n,
-    }
+    plant.drivetrain.rule_split(v_mps, force).into()
 }
 
 /// Below this speed the car-following law brakes with the friction brake

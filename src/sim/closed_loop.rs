@@ -95,12 +95,7 @@ enum Guarded {
 
 fn cruise_input(plant: &Plant, v: f64, grade: f64) -> PlantInput {
     let f = plant.vehicle.required_force_n(v, 0.0, grade);
-    let s = plant.drivetrain.rule_split(v, f);
-    PlantInput {
-        t_front_nm: s.t_front_nm,
-        t_rear_nm: s.t_rear_nm,
-        brake_n: s.brake_n,
-    }
+    plant.drivetrain.rule_split(v, f).into()
 }
 
 impl ClosedLoop {
