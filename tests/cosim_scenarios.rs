@@ -110,6 +110,53 @@ fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
     assert!(v_max <= 13.89 * 1.005, "top speed {v_max}");
 }
 
+/// The red approach with the ego of an intelligent-driver type (EIDM, as
+/// the shipped corridor's drivers). In a yield zone SUMO caps the car at
+/// its model's safe speed; the EIDM's carries its whole driving style (its
+/// desired gap and acceleration), so a car kept on that type is driven by
+/// SUMO's model around every junction. The controlled car takes ecodrive's
+/// own type instead (Krauss without dawdling, the controller's gaps and
+/// limits): SUMO then holds it at most for a few steps, and the saving of
+/// the red approach survives.
+#[test]
+fn an_intelligent_driver_type_does_not_drive_the_controlled_car_in_yield_zones() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("redeidm.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into()];
+    o.until_s = 130.0;
+    assert!(o.right_of_way, "yield zones are on by default");
+    let (s, res) = pair(&c, &o);
+    let e = &s.controlled[0];
+    assert!(e.complete);
+    assert_eq!(e.collisions + e.red_crossings, 0);
+    assert!(
+        e.yield_zone_steps > 100,
+        "zones driven: {}",
+        e.yield_zone_steps
+    );
+    assert!(
+        e.sumo_yield_steps * 50 <= e.yield_zone_steps,
+        "SUMO held the car {} of its {} steps in yield zones",
+        e.sumo_yield_steps,
+        e.yield_zone_steps
+    );
+    assert!(
+        e.r_soc_pct > 5.0,
+        "R_SOC {} % ({} vs {} Wh/km)",
+        e.r_soc_pct,
+        e.wh_per_km,
+        e.baseline_wh_per_km
+    );
+    assert!(e.max_sync_error_m < 1e-6, "sync {}", e.max_sync_error_m);
+    // the type file the run gave SUMO
+    let xml = std::fs::read_to_string(dir.path().join("ecodrive-controlled.add.xml")).unwrap();
+    assert!(xml.contains("carFollowModel=\"Krauss\""), "{xml}");
+    assert_eq!(res.vehicles["ego"].vtype, "eidm");
+}
+
 /// The corridor's red crossing, same class (docs/COSIM.md, "Safety"): the
 /// controller plans to cross an actuated light in a green whose end is a
 /// prediction, the light then switches earlier (here: it gaps out), and

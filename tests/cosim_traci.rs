@@ -21,6 +21,7 @@ fn start(routes: &str, seed: u64, dir: &std::path::Path) -> Option<Sumo> {
         step_s: 0.1,
         save_rng: true,
         log_file: dir.join("sumo.log"),
+        extra_additional: vec![],
     };
     Some(Sumo::start(&opts).expect("SUMO starts"))
 }
@@ -189,6 +190,7 @@ fn missing_inputs_and_bad_networks_are_clear_errors() {
         step_s: 0.1,
         save_rng: false,
         log_file: dir.path().join("sumo.log"),
+        extra_additional: vec![],
     };
     let e = Sumo::start(&mk(dir.path().join("none.net.xml")))
         .unwrap_err()
@@ -199,4 +201,102 @@ fn missing_inputs_and_bad_networks_are_clear_errors() {
     );
     let e = Sumo::start(&mk(bad)).unwrap_err().to_string();
     assert!(e.contains("did not start") && e.contains("exited"), "{e}");
+}
+
+/// A configuration's own additional files and the co-simulation's extra
+/// one (the controlled cars' vehicle type) are both loaded: the extra file
+/// goes on the command line with the configuration's list, which it would
+/// otherwise replace. A controlled car takes that type and keeps its own
+/// length and class.
+#[test]
+fn extra_additional_files_join_the_configurations_own() {
+    use ecodrive::cosim::yielding::{
+        controlled_vtype_xml, ControlledType, TypeValue, CONTROLLED_VTYPE,
+    };
+    let Some(bin) = cosim_common::sumo() else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(
+        d.join("own.add.xml"),
+        r#"<additional><vType id="cfgtype" vClass="passenger" length="7.5"/></additional>"#,
+    )
+    .unwrap();
+    let cfg = d.join("run.sumocfg");
+    std::fs::write(
+        &cfg,
+        format!(
+            r#"<configuration><input><net-file value="{}"/><route-files value="{}"/><additional-files value="own.add.xml"/></input></configuration>"#,
+            cosim_common::fixture("small.net.xml").display(),
+            cosim_common::fixture("red.rou.xml").display()
+        ),
+    )
+    .unwrap();
+    let inputs = SumoInputs::Config(cfg);
+    assert_eq!(
+        inputs.additional_files().unwrap(),
+        vec![d.join("own.add.xml")]
+    );
+    let extra = d.join("ctl.add.xml");
+    std::fs::write(&extra, controlled_vtype_xml(0.5, 0.5)).unwrap();
+    let opts = LaunchOptions {
+        binary: bin,
+        inputs,
+        seed: 1,
+        step_s: 0.1,
+        save_rng: false,
+        log_file: d.join("sumo.log"),
+        extra_additional: vec![extra],
+    };
+    let mut s = Sumo::start(&opts).expect("SUMO starts");
+    let c = &mut s.conn;
+    const GET_VEHICLETYPE: u8 = 0xa5;
+    let types = c.get_string_list(GET_VEHICLETYPE, id::ID_LIST, "").unwrap();
+    for t in ["cfgtype", CONTROLLED_VTYPE, "car"] {
+        assert!(types.contains(&t.to_string()), "{t} in {types:?}");
+    }
+    // reaction time (tau, 0x48) and minimum gap of the controlled type
+    assert_eq!(
+        c.get_f64(GET_VEHICLETYPE, 0x48, CONTROLLED_VTYPE).unwrap(),
+        0.5
+    );
+    assert_eq!(
+        c.get_f64(GET_VEHICLETYPE, id::VAR_MINGAP, CONTROLLED_VTYPE)
+            .unwrap(),
+        0.5
+    );
+    // the ego (type `car`, 5 m) departs at 15 s and takes the type
+    c.step(16.0).unwrap();
+    let ty = ControlledType::new(5.0, "passenger", 9.0, -3.0, 3.0);
+    let mut b = Batch::new();
+    let mut w = ecodrive::cosim::traci::wire::Writer::default();
+    w.typed_string(CONTROLLED_VTYPE);
+    b.set(id::SET_VEHICLE, id::VAR_TYPE, "ego", &w);
+    for (var, value) in ty.settings() {
+        let mut w = ecodrive::cosim::traci::wire::Writer::default();
+        match value {
+            TypeValue::F64(x) => w.typed_f64(x),
+            TypeValue::Str(x) => w.typed_string(x),
+        };
+        b.set(id::SET_VEHICLE, var, "ego", &w);
+    }
+    c.run(&b).unwrap();
+    c.step(0.0).unwrap();
+    assert_eq!(
+        c.get_f64(id::GET_VEHICLE, id::VAR_LENGTH, "ego").unwrap(),
+        5.0
+    );
+    assert_eq!(
+        c.get_f64(id::GET_VEHICLE, id::VAR_MINGAP, "ego").unwrap(),
+        0.5
+    );
+    assert_eq!(
+        c.get_f64(id::GET_VEHICLE, id::VAR_DECEL, "ego").unwrap(),
+        3.0
+    );
+    assert_eq!(
+        c.get_f64(id::GET_VEHICLE, id::VAR_ACCEL, "ego").unwrap(),
+        ty.accel_mps2
+    );
 }

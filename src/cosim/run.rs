@@ -41,8 +41,8 @@ use super::signals::{is_fixed_time, link_state, link_timeline};
 use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
 use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
 use super::yielding::{
-    clearing_accel, speed_mode as yield_speed_mode, sumo_held, update_zone, Zone, SPEED_MODE_FREE,
-    SPEED_MODE_YIELD,
+    clearing_accel, controlled_vtype_xml, speed_mode as yield_speed_mode, sumo_held, update_zone,
+    ControlledType, TypeValue, Zone, CONTROLLED_VTYPE, SPEED_MODE_FREE, SPEED_MODE_YIELD,
 };
 use super::CosimError;
 use crate::config::VehicleConfig;
@@ -637,6 +637,22 @@ pub fn run(
         message: format!("cannot create the work directory: {e}"),
     })?;
     let oracle = opts.control && opts.predictor == PredictorKind::Oracle;
+    // In yield zones SUMO's safe speed is a bound of the controlled cars'
+    // own vehicle type (super::yielding): it is defined in an additional
+    // file written beside the run's other outputs.
+    let own_type = opts.control && opts.right_of_way;
+    let mut extra_additional = Vec::new();
+    if own_type {
+        let file = opts.work_dir.join("ecodrive-controlled.add.xml");
+        let tau_s = c.h_min_s.max(dt);
+        std::fs::write(&file, controlled_vtype_xml(c.gap_hard_min_m, tau_s)).map_err(|e| {
+            CosimError::Input {
+                file: file.display().to_string(),
+                message: format!("cannot write the controlled cars' vehicle type: {e}"),
+            }
+        })?;
+        extra_additional.push(file);
+    }
     let launch = LaunchOptions {
         binary: opts.sumo_binary.clone(),
         inputs: opts.inputs.clone(),
@@ -648,6 +664,7 @@ pub fn run(
         } else {
             "sumo-baseline.log"
         }),
+        extra_additional,
     };
     // Only the controlled cars look at the road ahead.
     let net = if opts.control {
@@ -835,15 +852,18 @@ fn run_loop(
                 b.get(id::GET_VEHICLE, id::VAR_VEHICLECLASS, v, None);
                 b.get(id::GET_VEHICLE, id::VAR_LENGTH, v, None);
                 b.get(id::GET_VEHICLE, id::VAR_MINGAP, v, None);
+                b.get(id::GET_VEHICLE, id::VAR_EMERGENCY_DECEL, v, None);
             }
             let a = ctx.run(&b)?;
             let e = |x| traci_err(t, x);
             let mut take = Batch::new();
             for (i, v) in departed.iter().enumerate() {
-                let vtype = a.string(4 * i).map_err(e)?;
-                let vclass = a.string(4 * i + 1).map_err(e)?;
-                let length_m = a.f64(4 * i + 2).map_err(e)?;
-                let min_gap = a.f64(4 * i + 3).map_err(e)?;
+                const PER: usize = 5;
+                let vtype = a.string(PER * i).map_err(e)?;
+                let vclass = a.string(PER * i + 1).map_err(e)?;
+                let length_m = a.f64(PER * i + 2).map_err(e)?;
+                let mut min_gap = a.f64(PER * i + 3).map_err(e)?;
+                let emergency_decel = a.f64(PER * i + 4).map_err(e)?;
                 let matches = match &opts.controlled_type {
                     Some(ty) => *ty == vtype || *ty == vclass,
                     None => vclass == "passenger",
@@ -860,7 +880,7 @@ fn run_loop(
                     VehicleTrace {
                         id: v.clone(),
                         vtype,
-                        vclass,
+                        vclass: vclass.clone(),
                         length_m,
                         depart_s: t,
                         arrive_s: None,
@@ -876,6 +896,27 @@ fn run_loop(
                     let mut w = Writer::default();
                     w.typed_i32(SPEED_MODE_FREE);
                     take.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, v, &w);
+                    if opts.right_of_way {
+                        let mut w = Writer::default();
+                        w.typed_string(CONTROLLED_VTYPE);
+                        take.set(id::SET_VEHICLE, id::VAR_TYPE, v, &w);
+                        let ty = ControlledType::new(
+                            length_m,
+                            &vclass,
+                            emergency_decel,
+                            c.a_min_mps2,
+                            c.a_max_mps2,
+                        );
+                        for (var, value) in ty.settings() {
+                            let mut w = Writer::default();
+                            match value {
+                                TypeValue::F64(x) => w.typed_f64(x),
+                                TypeValue::Str(x) => w.typed_string(x),
+                            };
+                            take.set(id::SET_VEHICLE, var, v, &w);
+                        }
+                        min_gap = c.gap_hard_min_m;
+                    }
                     cars.push(Controlled {
                         id: v.clone(),
                         mpc: Mpc::new(vehicle, opts.mpc.clone()),

@@ -85,48 +85,76 @@ pub enum SumoInputs {
     },
 }
 
+/// The folder a configuration's relative paths are relative to.
+fn config_dir(cfg: &Path) -> &Path {
+    cfg.parent().unwrap_or_else(|| Path::new("."))
+}
+
+/// The `value` of the first element named `tag` in a `.sumocfg`, or None
+/// when the configuration has no such element.
+fn config_value(cfg: &Path, tag: &str) -> Result<Option<String>, CosimError> {
+    let file = cfg.display().to_string();
+    let bad = |message: String| CosimError::Input {
+        file: file.clone(),
+        message,
+    };
+    let text = std::fs::read_to_string(cfg)
+        .map_err(|e| bad(format!("cannot read the SUMO configuration: {e}")))?;
+    let mut reader = quick_xml::Reader::from_str(&text);
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e))
+                if e.name().as_ref() == tag.as_bytes() =>
+            {
+                return e
+                    .attributes()
+                    .flatten()
+                    .find(|a| a.key.as_ref() == b"value")
+                    .map(|a| String::from_utf8_lossy(&a.value).into_owned())
+                    .filter(|v| !v.trim().is_empty())
+                    .map(Some)
+                    .ok_or_else(|| bad(format!("<{tag}>: expected a `value` attribute")));
+            }
+            Ok(quick_xml::events::Event::Eof) => return Ok(None),
+            Ok(_) => {}
+            Err(e) => return Err(bad(format!("XML syntax: {e}"))),
+        }
+    }
+}
+
 impl SumoInputs {
     /// The network file SUMO reads: `--net`, or the `<net-file value=…>`
     /// of the `.sumocfg` (relative to the configuration's folder).
     pub fn net_file(&self) -> Result<PathBuf, CosimError> {
         match self {
             Self::Files { net, .. } => Ok(net.clone()),
+            Self::Config(cfg) => match config_value(cfg, "net-file")? {
+                Some(value) => Ok(config_dir(cfg).join(value.trim())),
+                None => Err(CosimError::Input {
+                    file: cfg.display().to_string(),
+                    message: "no <net-file value=\"…\"/> in the configuration: the co-simulation reads the network for the speed limits and grades ahead".into(),
+                }),
+            },
+        }
+    }
+
+    /// The additional files SUMO reads: `--additional`, or the
+    /// `<additional-files value=…>` of the `.sumocfg` (a list separated by
+    /// commas or spaces, relative to the configuration's folder; none when
+    /// the configuration has no such element).
+    pub fn additional_files(&self) -> Result<Vec<PathBuf>, CosimError> {
+        match self {
+            Self::Files { additional, .. } => Ok(additional.clone()),
             Self::Config(cfg) => {
-                let file = cfg.display().to_string();
-                let bad = |message: String| CosimError::Input {
-                    file: file.clone(),
-                    message,
-                };
-                let text = std::fs::read_to_string(cfg)
-                    .map_err(|e| bad(format!("cannot read the SUMO configuration: {e}")))?;
-                let mut reader = quick_xml::Reader::from_str(&text);
-                loop {
-                    match reader.read_event() {
-                        Ok(quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e))
-                            if e.name().as_ref() == b"net-file" =>
-                        {
-                            let value = e
-                                .attributes()
-                                .flatten()
-                                .find(|a| a.key.as_ref() == b"value")
-                                .map(|a| String::from_utf8_lossy(&a.value).into_owned())
-                                .filter(|v| !v.trim().is_empty())
-                                .ok_or_else(|| {
-                                    bad("<net-file>: expected a `value` attribute naming the network"
-                                        .into())
-                                })?;
-                            let dir = cfg.parent().unwrap_or_else(|| Path::new("."));
-                            return Ok(dir.join(value.trim()));
-                        }
-                        Ok(quick_xml::events::Event::Eof) => {
-                            return Err(bad(
-                                "no <net-file value=\"…\"/> in the configuration: the co-simulation reads the network for the speed limits and grades ahead".into(),
-                            ))
-                        }
-                        Ok(_) => {}
-                        Err(e) => return Err(bad(format!("XML syntax: {e}"))),
-                    }
-                }
+                let dir = config_dir(cfg);
+                Ok(config_value(cfg, "additional-files")?
+                    .map(|v| {
+                        v.split(|c: char| c == ',' || c.is_whitespace())
+                            .filter(|f| !f.is_empty())
+                            .map(|f| dir.join(f))
+                            .collect()
+                    })
+                    .unwrap_or_default())
             }
         }
     }
@@ -167,33 +195,35 @@ impl SumoInputs {
         }
     }
 
-    fn args(&self) -> Vec<String> {
+    /// SUMO's input options, with `extra` additional files after the
+    /// inputs' own (a configuration's list is repeated on the command line,
+    /// which would otherwise replace it).
+    fn args(&self, extra: &[PathBuf]) -> Result<Vec<String>, CosimError> {
         let join = |v: &[PathBuf]| {
             v.iter()
                 .map(|p| p.display().to_string())
                 .collect::<Vec<_>>()
                 .join(",")
         };
-        match self {
+        let mut a = match self {
             Self::Config(c) => vec!["-c".into(), c.display().to_string()],
-            Self::Files {
-                net,
-                routes,
-                additional,
-            } => {
-                let mut a = vec![
-                    "--net-file".into(),
-                    net.display().to_string(),
-                    "--route-files".into(),
-                    join(routes),
-                ];
-                if !additional.is_empty() {
-                    a.push("--additional-files".into());
-                    a.push(join(additional));
-                }
-                a
-            }
+            Self::Files { net, routes, .. } => vec![
+                "--net-file".into(),
+                net.display().to_string(),
+                "--route-files".into(),
+                join(routes),
+            ],
+        };
+        let mut additional = match self {
+            Self::Config(_) if extra.is_empty() => Vec::new(),
+            _ => self.additional_files()?,
+        };
+        additional.extend_from_slice(extra);
+        if !additional.is_empty() {
+            a.push("--additional-files".into());
+            a.push(join(&additional));
         }
+        Ok(a)
     }
 }
 
@@ -213,6 +243,9 @@ pub struct LaunchOptions {
     pub save_rng: bool,
     /// Where SUMO's log goes.
     pub log_file: PathBuf,
+    /// Additional files read after the inputs' own (the controlled cars'
+    /// vehicle type, [`crate::cosim::yielding::controlled_vtype_xml`]).
+    pub extra_additional: Vec<PathBuf>,
 }
 
 /// A running SUMO with its TraCI connection.
@@ -276,7 +309,7 @@ impl Sumo {
                 message: e.to_string(),
             })?;
             let mut cmd = Command::new(&opts.binary);
-            cmd.args(opts.inputs.args())
+            cmd.args(opts.inputs.args(&opts.extra_additional)?)
                 .arg("--remote-port")
                 .arg(port.to_string())
                 .arg("--seed")

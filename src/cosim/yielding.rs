@@ -15,6 +15,110 @@
 //! yield (a permissive green `g`: a turn across opposing traffic) the car
 //! clears the junction at the controller's acceleration bound
 //! ([`clearing_accel`]).
+//!
+//! SUMO's safe speed is its car-following model's next speed. For the
+//! intelligent-driver family (IDM, EIDM) that speed carries the model's
+//! whole driving style (its desired gap, its acceleration and comfortable
+//! approach), so a car of such a type would be driven by SUMO's model in
+//! every zone. A controlled car therefore takes the vehicle type
+//! [`CONTROLLED_VTYPE`] ([`controlled_vtype_xml`]): Krauss without
+//! dawdling, whose safe speed is a collision bound only (the speed from
+//! which the car still stops behind its leader braking), with the
+//! controller's hard gap as minimum gap and its minimum time gap as
+//! reaction time, so SUMO caps the car only where the controller's own
+//! hard limits or the right of way would; the car keeps its own length,
+//! class, and takes the controller's acceleration limits
+//! ([`ControlledType`]).
+
+/// The vehicle type a controlled car takes in SUMO.
+pub const CONTROLLED_VTYPE: &str = "ecodrive.controlled";
+
+/// An additional file defining [`CONTROLLED_VTYPE`]: Krauss with σ = 0,
+/// minimum gap `min_gap_m` (m) and reaction time `tau_s` (s), speed factor
+/// exactly 1. Length, class and acceleration limits are set per car when
+/// it takes the type ([`ControlledType`]).
+pub fn controlled_vtype_xml(min_gap_m: f64, tau_s: f64) -> String {
+    format!(
+        "<!-- Written by ecodrive cosim: the vehicle type of the cars it controls. -->\n\
+         <additional>\n    \
+         <vType id=\"{CONTROLLED_VTYPE}\" vClass=\"passenger\" carFollowModel=\"Krauss\" \
+         sigma=\"0\" minGap=\"{min_gap_m}\" tau=\"{tau_s}\" speedFactor=\"1\" speedDev=\"0\"/>\n\
+         </additional>\n"
+    )
+}
+
+/// The per-car values of [`CONTROLLED_VTYPE`], set on a car after the
+/// type: its own length and class, and the controller's acceleration
+/// limits, so that SUMO's estimates (a junction's arrival and leave times,
+/// the safe speed's braking) are the controlled car's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlledType {
+    /// Length (the car's own), m.
+    pub length_m: f64,
+    /// Maximum acceleration, m/s²: [`ACCEL_MARGIN_MPS2`] above the
+    /// controller's bound, because Krauss caps its safe speed at the
+    /// type's acceleration and the controller's own bound must not be met
+    /// by a hold.
+    pub accel_mps2: f64,
+    /// Comfortable deceleration: the controller's bound, m/s² (positive).
+    pub decel_mps2: f64,
+    /// Emergency deceleration: the car's own, at least the comfortable
+    /// one, m/s² (positive).
+    pub emergency_decel_mps2: f64,
+    /// Vehicle class (the car's own).
+    pub vclass: String,
+}
+
+/// How far the controlled type's acceleration lies above the controller's
+/// bound, m/s² ([`ControlledType::accel_mps2`]).
+pub const ACCEL_MARGIN_MPS2: f64 = 0.5;
+
+impl ControlledType {
+    /// The values for a car of `length_m` (m), class `vclass` and own
+    /// emergency deceleration `own_emergency_decel_mps2` (m/s², positive),
+    /// driven by a controller with acceleration bounds `a_min_mps2` < 0 <
+    /// `a_max_mps2` (m/s²).
+    pub fn new(
+        length_m: f64,
+        vclass: &str,
+        own_emergency_decel_mps2: f64,
+        a_min_mps2: f64,
+        a_max_mps2: f64,
+    ) -> Self {
+        let decel = -a_min_mps2;
+        Self {
+            length_m,
+            accel_mps2: a_max_mps2 + ACCEL_MARGIN_MPS2,
+            decel_mps2: decel,
+            emergency_decel_mps2: own_emergency_decel_mps2.max(decel),
+            vclass: vclass.to_string(),
+        }
+    }
+
+    /// SUMO's vehicle variables and their values, in the order to set them.
+    pub fn settings(&self) -> [(u8, TypeValue<'_>); 5] {
+        use crate::cosim::traci::id;
+        [
+            (id::VAR_LENGTH, TypeValue::F64(self.length_m)),
+            (id::VAR_ACCEL, TypeValue::F64(self.accel_mps2)),
+            (id::VAR_DECEL, TypeValue::F64(self.decel_mps2)),
+            (
+                id::VAR_EMERGENCY_DECEL,
+                TypeValue::F64(self.emergency_decel_mps2),
+            ),
+            (id::VAR_VEHICLECLASS, TypeValue::Str(&self.vclass)),
+        ]
+    }
+}
+
+/// A value set on a vehicle variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TypeValue<'a> {
+    /// A double.
+    F64(f64),
+    /// A string.
+    Str(&'a str),
+}
 
 /// Speed mode 0: SUMO applies the set speed with no check.
 pub const SPEED_MODE_FREE: i32 = 0;
@@ -160,6 +264,35 @@ mod tests {
         assert_eq!(clearing_accel(3.0, 0.0, 13.9), 3.0);
         assert!(clearing_accel(3.0, 7.0, 13.9) > 2.5);
         assert_eq!(clearing_accel(3.0, 14.0, 13.9), 0.0);
+    }
+
+    #[test]
+    fn the_controlled_type_is_krauss_without_dawdling_with_the_given_gaps() {
+        let xml = controlled_vtype_xml(0.5, 0.8);
+        let doc = xml.replace('\n', " ");
+        assert!(doc.contains(&format!("id=\"{CONTROLLED_VTYPE}\"")));
+        for attr in [
+            "carFollowModel=\"Krauss\"",
+            "sigma=\"0\"",
+            "minGap=\"0.5\"",
+            "tau=\"0.8\"",
+            "speedFactor=\"1\"",
+        ] {
+            assert!(doc.contains(attr), "{attr} missing in {xml}");
+        }
+        let ty = ControlledType::new(4.2, "passenger", 6.0, -3.5, 2.5);
+        assert_eq!(ty.accel_mps2, 2.5 + ACCEL_MARGIN_MPS2);
+        assert_eq!(ty.decel_mps2, 3.5);
+        assert_eq!(
+            ControlledType::new(4.2, "bus", 3.0, -3.5, 2.5).emergency_decel_mps2,
+            3.5
+        );
+        let set = ty.settings();
+        assert!(set.contains(&(crate::cosim::traci::id::VAR_LENGTH, TypeValue::F64(4.2))));
+        assert!(set.contains(&(
+            crate::cosim::traci::id::VAR_VEHICLECLASS,
+            TypeValue::Str("passenger")
+        )));
     }
 
     #[test]

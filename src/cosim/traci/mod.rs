@@ -54,6 +54,12 @@ pub mod id {
     pub const VAR_SHAPE: u8 = 0x4e;
     /// Vehicle type id.
     pub const VAR_TYPE: u8 = 0x4f;
+    /// Maximum acceleration (the type's `accel`), m/s².
+    pub const VAR_ACCEL: u8 = 0x46;
+    /// Comfortable deceleration (the type's `decel`), m/s².
+    pub const VAR_DECEL: u8 = 0x47;
+    /// Emergency deceleration (the type's `emergencyDecel`), m/s².
+    pub const VAR_EMERGENCY_DECEL: u8 = 0x7b;
     /// Edge id.
     pub const VAR_ROAD_ID: u8 = 0x50;
     /// Lane id.
