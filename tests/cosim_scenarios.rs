@@ -222,6 +222,47 @@ fn failing_updates_through_an_actuated_light_that_gaps_out_never_cross_on_red() 
     assert!(res.vehicles["ego"].arrive_s.is_some(), "the trip ends");
 }
 
+/// Two controlled cars in a row: the follower predicts its controlled lead
+/// by the lead's plan (shared over V2V), which knows the lead's slowdown
+/// for its right turn at J1 before it starts; constant acceleration does
+/// not. The plan's prediction error is markedly smaller, and neither run
+/// collides or crosses on red.
+#[test]
+fn a_controlled_lead_shares_its_plan_with_the_controlled_car_behind() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("turn.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["lead".into(), "ego".into()];
+    o.until_s = 110.0;
+    o.predictor = PredictorKind::ConstantAccel;
+    assert!(o.shared_plans, "shared plans are on by default");
+    let (s, _) = pair(&c, &o);
+    o.shared_plans = false;
+    o.work_dir = dir.path().join("own");
+    let (s_own, _) = pair(&c, &o);
+    let ego = |s: &Summary| {
+        s.controlled
+            .iter()
+            .find(|e| e.id == "ego")
+            .cloned()
+            .unwrap()
+    };
+    let (e, e_own) = (ego(&s), ego(&s_own));
+    assert!(e.leaders.contains(&"lead".to_string()), "{:?}", e.leaders);
+    for x in [&s, &s_own] {
+        assert_eq!(x.fleet.collisions, 0);
+        assert!(x.controlled.iter().all(|e| e.red_crossings == 0));
+    }
+    assert!(
+        e.prediction_rmse_m < 0.7 * e_own.prediction_rmse_m,
+        "shared plan RMSE {} m vs constant-accel {} m",
+        e.prediction_rmse_m,
+        e_own.prediction_rmse_m
+    );
+}
+
 #[test]
 fn lead_that_turns_off_then_the_oracle_predicts_it_best() {
     let dir = tempfile::tempdir().unwrap();

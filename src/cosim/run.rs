@@ -102,6 +102,11 @@ pub struct CosimOptions {
     /// ([`super::yielding`]); false: speed mode 0 throughout (no car is
     /// held for a foe; for comparison only).
     pub right_of_way: bool,
+    /// A controlled car whose vehicle ahead is also controlled predicts it
+    /// by that car's current plan (V2V: connected automated cars share
+    /// their planned trajectories), instead of by [`Self::predictor`];
+    /// false: every lead is predicted by [`Self::predictor`].
+    pub shared_plans: bool,
 }
 
 /// The controller's options without the wall-clock cap per solve: the
@@ -133,6 +138,7 @@ impl CosimOptions {
             leader_look_ahead_m: 250.0,
             fail_updates_from_s: None,
             right_of_way: true,
+            shared_plans: true,
         }
     }
 }
@@ -581,6 +587,42 @@ fn leader_param(look: f64) -> Writer {
     let mut w = Writer::default();
     w.typed_f64(look);
     w
+}
+
+/// A controlled lead's planned trajectory over `n` steps of `dt` from its
+/// plant state `x` (the plant stepped with the plan's inputs on a constant
+/// `grade` rad; past the plan's end the speed is held), as a prediction on
+/// the follower's axis: its rear bumper starts at `rear_m` (m) and moves
+/// as the lead's plan moves it.
+fn shared_plan_prediction(
+    plant: &Plant,
+    x: &PlantState,
+    plan: &Plan,
+    grade: f64,
+    rear_m: f64,
+    n: usize,
+    dt: f64,
+) -> Prediction {
+    let mut s = *x;
+    let mut p = Prediction {
+        rear_m: Vec::with_capacity(n + 1),
+        v_mps: Vec::with_capacity(n + 1),
+        a_mps2: Vec::with_capacity(n + 1),
+    };
+    for k in 0..=n {
+        let next = match plan.input_at(x.t_s + k as f64 * dt, dt) {
+            Some(u) => plant.step(&s, &u, grade, dt).next,
+            None => PlantState {
+                d_m: s.d_m + dt * s.v_mps,
+                ..s
+            },
+        };
+        p.rear_m.push(rear_m + (s.d_m - x.d_m));
+        p.v_mps.push(s.v_mps);
+        p.a_mps2.push((next.v_mps - s.v_mps) / dt);
+        s = next;
+    }
+    p
 }
 
 /// The speed of a plan's trajectory from `x` (the plant stepped with its
@@ -1209,7 +1251,41 @@ fn run_loop(
             }
         }
         let horizon_end = t + n as f64 * dt + 120.0;
-        // 5. scenarios and predictions of the cars due
+        // 5. scenarios and predictions of the cars due; controlled leads
+        // of cars due share their plans (as made before this step's
+        // updates, so the order of the updates does not matter)
+        let shared: HashMap<String, Prediction> = if opts.shared_plans && !oracle {
+            let ix: HashMap<&str, usize> = cars
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (c.id.as_str(), i))
+                .collect();
+            let mut m = HashMap::new();
+            for &i in &due {
+                let car = &cars[i];
+                let Some((l, dist)) = car.obs.as_ref().and_then(|o| o.leader.as_ref()) else {
+                    continue;
+                };
+                let Some(&j) = ix.get(l.as_str()) else {
+                    continue;
+                };
+                let lead = &cars[j];
+                let (Some(plan), Some(lo)) = (lead.plan.as_ref(), lead.obs.as_ref()) else {
+                    continue;
+                };
+                if lead.in_safety || lead.held {
+                    continue;
+                }
+                let rear = car.x.d_m + dist + car.min_gap_m;
+                m.insert(
+                    car.id.clone(),
+                    shared_plan_prediction(plant, &lead.x, plan, lo.slope_rad, rear, n, dt),
+                );
+            }
+            m
+        } else {
+            HashMap::new()
+        };
         for &i in &due {
             let car = &mut cars[i];
             let Some(o) = car.obs.clone() else { continue };
@@ -1251,6 +1327,7 @@ fn run_loop(
             }
             let tp = Instant::now();
             let pred = match (&o.leader, opts.predictor) {
+                (Some(_), _) if shared.contains_key(&car.id) => shared[&car.id].clone(),
                 (Some((l, dist)), kind) => {
                     let lo = leads.get(l).cloned().unwrap_or_default();
                     let rear = d + dist + car.min_gap_m;

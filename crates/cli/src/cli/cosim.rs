@@ -96,6 +96,11 @@ pub struct CosimArgs {
     /// yield on a permissive green: docs/COSIM.md, "Safety at junctions").
     #[arg(long)]
     pub no_yield_zones: bool,
+    /// Every lead is predicted by --predictor, also a controlled one
+    /// (default: a controlled car behind another controlled car predicts
+    /// it by that car's current plan, shared over V2V).
+    #[arg(long)]
+    pub no_shared_plans: bool,
 }
 
 fn inputs(a: &CosimArgs) -> anyhow::Result<SumoInputs> {
@@ -312,6 +317,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
     base_opts.controlled_type = Some(args.controlled_type.clone());
     base_opts.predictor = args.predictor.kind();
     base_opts.right_of_way = !args.no_yield_zones;
+    base_opts.shared_plans = !args.no_shared_plans;
     let study = args.penetration.len() > 1 || args.seeds > 1;
     if !study {
         let p = args.penetration.first().copied().unwrap_or(0.0);
