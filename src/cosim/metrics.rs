@@ -98,6 +98,91 @@ fn trace_energy(
     (e.kwh * 1000.0, e.final_soc, s[s.len() - 1].odo_m - odo0)
 }
 
+/// A controlled car's energy (Wh) and SOC over its first `max_distance_m`
+/// (m) of driving.
+fn controlled_energy(
+    ct: &crate::cosim::run::ControlledTrace,
+    dt: f64,
+    soc0: f64,
+    max_distance_m: f64,
+) -> (f64, f64) {
+    let d0 = ct.steps.first().map_or(0.0, |s| s.d_m);
+    let mut soc = soc0;
+    let mut wh = 0.0;
+    for s in &ct.steps {
+        if s.d_m - d0 >= max_distance_m {
+            break;
+        }
+        wh += s.p_bat_w * dt / 3600.0;
+        soc = s.soc;
+    }
+    (wh, soc)
+}
+
+/// Energy of one vehicle over the stretch of road it drove in both runs.
+#[derive(Debug, Clone, Copy)]
+struct CommonEnergy {
+    /// In the run, Wh.
+    wh: f64,
+    /// In the baseline, Wh.
+    baseline_wh: f64,
+    /// The stretch (its common distance), m.
+    distance_m: f64,
+}
+
+/// Each vehicle that drove in both runs, over the distance it drove in
+/// both: the whole trip for a vehicle that arrived in both, otherwise the
+/// shorter of the two runs' distances. A fixed simulated span ends a faster
+/// run's trips further down the road; this compares like with like.
+fn common_energy(
+    cfg: &VehicleConfig,
+    plant: &Plant,
+    run: &CosimResult,
+    base: &CosimResult,
+    vm: &[VehicleMetrics],
+    bmap: &BTreeMap<&str, &VehicleMetrics>,
+) -> BTreeMap<String, CommonEnergy> {
+    let dt = run.dt_s;
+    vm.iter()
+        .filter_map(|m| {
+            let b = bmap.get(m.id.as_str())?;
+            let common = m.distance_m.min(b.distance_m);
+            if common <= 1.0 {
+                return None;
+            }
+            let wh = match run.controlled.get(&m.id) {
+                Some(ct) => controlled_energy(ct, dt, cfg.simulation.soc0, common).0,
+                None => trace_energy(cfg, plant, run.vehicles.get(&m.id)?, dt, common).0,
+            };
+            let baseline_wh = trace_energy(cfg, plant, base.vehicles.get(&m.id)?, dt, common).0;
+            Some((
+                m.id.clone(),
+                CommonEnergy {
+                    wh,
+                    baseline_wh,
+                    distance_m: common,
+                },
+            ))
+        })
+        .collect()
+}
+
+/// Σ Wh / Σ km of a set of vehicles over their common distances, in the run
+/// and in the baseline.
+fn common_per_km<'a>(v: impl Iterator<Item = &'a CommonEnergy>) -> (f64, f64) {
+    let (mut wh, mut wh_b, mut km) = (0.0, 0.0, 0.0);
+    for e in v {
+        wh += e.wh;
+        wh_b += e.baseline_wh;
+        km += e.distance_m / 1000.0;
+    }
+    if km > 0.0 {
+        (wh / km, wh_b / km)
+    } else {
+        (f64::NAN, f64::NAN)
+    }
+}
+
 /// Per-vehicle metrics of a run.
 pub fn vehicle_metrics(
     cfg: &VehicleConfig,
@@ -223,10 +308,20 @@ pub struct ControlledSummary {
 /// The fleet against the baseline.
 #[derive(Debug, Clone, Serialize)]
 pub struct FleetSummary {
-    /// Wh/km over all vehicles (Σ Wh / Σ km).
+    /// Wh/km over all vehicles that drove in both runs, each over the
+    /// stretch it drove in both (its common distance: the whole trip when
+    /// it arrived in both runs): Σ Wh / Σ km.
     pub wh_per_km: f64,
-    /// The same in the baseline run.
+    /// The same vehicles over the same stretches in the baseline run.
     pub baseline_wh_per_km: f64,
+    /// Σ of those common distances, km.
+    pub common_km: f64,
+    /// Wh/km over everything each run drove (Σ Wh / Σ km of the run; within
+    /// a fixed simulated span a faster run's trips end further down the
+    /// road, so the two runs cover different stretches).
+    pub run_wh_per_km: f64,
+    /// The same in the baseline run.
+    pub baseline_run_wh_per_km: f64,
     /// Mean travel time of the vehicles that arrived in both runs, s.
     pub travel_time_mean_s: f64,
     /// The same vehicles in the baseline, s.
@@ -251,11 +346,11 @@ pub struct FleetSummary {
     pub vehicles: usize,
     /// Controlled cars.
     pub controlled: usize,
-    /// Wh/km of the controlled cars / the same vehicles in the baseline.
+    /// Wh/km of the controlled cars over their common distances.
     pub controlled_wh_per_km: f64,
     /// Baseline of the same.
     pub controlled_baseline_wh_per_km: f64,
-    /// Wh/km of the uncontrolled vehicles.
+    /// Wh/km of the uncontrolled vehicles over their common distances.
     pub uncontrolled_wh_per_km: f64,
     /// Baseline of the same vehicles.
     pub uncontrolled_baseline_wh_per_km: f64,
@@ -270,9 +365,9 @@ pub struct FleetSummary {
 pub struct FollowerSummary {
     /// Number of such vehicles.
     pub vehicles: usize,
-    /// Their Wh/km.
+    /// Their Wh/km over their common distances.
     pub wh_per_km: f64,
-    /// Theirs in the baseline.
+    /// Theirs in the baseline, same stretches.
     pub baseline_wh_per_km: f64,
     /// Their mean travel time (arrived in both), s.
     pub travel_time_mean_s: f64,
@@ -421,17 +516,7 @@ pub fn summarize(
         let b = bmap.get(id.as_str());
         let base_tr = base.vehicles.get(id);
         let common = b.map_or(m.distance_m, |b| b.distance_m.min(m.distance_m));
-        // controlled car's SOC and energy up to the common distance
-        let d0 = ct.steps.first().map_or(0.0, |s| s.d_m);
-        let mut soc_c = soc0;
-        let mut wh_c = 0.0;
-        for s in &ct.steps {
-            if s.d_m - d0 >= common {
-                break;
-            }
-            wh_c += s.p_bat_w * dt / 3600.0;
-            soc_c = s.soc;
-        }
+        let (wh_c, soc_c) = controlled_energy(ct, dt, soc0, common);
         let (wh_b, soc_b, dist_b) = base_tr.map_or((f64::NAN, f64::NAN, 0.0), |tr| {
             trace_energy(cfg, plant, tr, dt, common)
         });
@@ -488,9 +573,24 @@ pub fn summarize(
         .filter(|(m, b)| m.travel_time_s.is_finite() && b.travel_time_s.is_finite())
         .collect();
     let ctl_ids: BTreeSet<&str> = run.controlled.keys().map(|s| s.as_str()).collect();
+    let ce = common_energy(cfg, plant, run, base, &vm, &bmap);
+    let (wh_all, wh_all_b) = common_per_km(ce.values());
+    let (wh_ctl, wh_ctl_b) = common_per_km(
+        ce.iter()
+            .filter(|(id, _)| ctl_ids.contains(id.as_str()))
+            .map(|(_, e)| e),
+    );
+    let (wh_unc, wh_unc_b) = common_per_km(
+        ce.iter()
+            .filter(|(id, _)| !ctl_ids.contains(id.as_str()))
+            .map(|(_, e)| e),
+    );
     let fleet = FleetSummary {
-        wh_per_km: per_km(vm.iter()),
-        baseline_wh_per_km: per_km(bm.iter()),
+        wh_per_km: wh_all,
+        baseline_wh_per_km: wh_all_b,
+        common_km: ce.values().map(|e| e.distance_m / 1000.0).sum(),
+        run_wh_per_km: per_km(vm.iter()),
+        baseline_run_wh_per_km: per_km(bm.iter()),
         travel_time_mean_s: mean(both.iter().map(|(m, _)| m.travel_time_s)),
         baseline_travel_time_mean_s: mean(both.iter().map(|(_, b)| b.travel_time_s)),
         collisions: run.collisions,
@@ -503,14 +603,10 @@ pub fn summarize(
         baseline_arrived: bm.iter().filter(|m| m.travel_time_s.is_finite()).count(),
         vehicles: vm.len(),
         controlled: run.controlled.len(),
-        controlled_wh_per_km: per_km(vm.iter().filter(|m| m.controlled)),
-        controlled_baseline_wh_per_km: per_km(
-            bm.iter().filter(|m| ctl_ids.contains(m.id.as_str())),
-        ),
-        uncontrolled_wh_per_km: per_km(vm.iter().filter(|m| !m.controlled)),
-        uncontrolled_baseline_wh_per_km: per_km(
-            bm.iter().filter(|m| !ctl_ids.contains(m.id.as_str())),
-        ),
+        controlled_wh_per_km: wh_ctl,
+        controlled_baseline_wh_per_km: wh_ctl_b,
+        uncontrolled_wh_per_km: wh_unc,
+        uncontrolled_baseline_wh_per_km: wh_unc_b,
         stops_mean: mean(vm.iter().map(|m| m.stops as f64)),
         baseline_stops_mean: mean(bm.iter().map(|m| m.stops as f64)),
     };
@@ -524,10 +620,11 @@ pub fn summarize(
         .filter(|(m, _)| m.followed_controlled)
         .copied()
         .collect();
+    let (wh_fol, wh_fol_b) = common_per_km(fol.iter().filter_map(|m| ce.get(&m.id)));
     let followers = FollowerSummary {
         vehicles: fol.len(),
-        wh_per_km: per_km(fol.iter().copied()),
-        baseline_wh_per_km: per_km(fol_b.iter().copied()),
+        wh_per_km: wh_fol,
+        baseline_wh_per_km: wh_fol_b,
         travel_time_mean_s: mean(fol_both.iter().map(|(m, _)| m.travel_time_s)),
         baseline_travel_time_mean_s: mean(fol_both.iter().map(|(_, b)| b.travel_time_s)),
         stops_mean: mean(fol.iter().map(|m| m.stops as f64)),
@@ -571,4 +668,98 @@ pub fn summarize(
         timing,
     };
     (summary, vm, bm)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::run::{Sample, VehicleTrace, NO_EDGE};
+
+    fn trace(id: &str, v_mps: f64, steps: usize, dt: f64) -> VehicleTrace {
+        VehicleTrace {
+            id: id.into(),
+            vtype: "car".into(),
+            vclass: "passenger".into(),
+            length_m: 5.0,
+            depart_s: 0.0,
+            arrive_s: None,
+            selected: false,
+            samples: (0..steps)
+                .map(|k| Sample {
+                    v_mps,
+                    odo_m: v_mps * dt * k as f64,
+                    slope_rad: 0.0,
+                    lane_pos_m: f32::NAN,
+                    edge: NO_EDGE,
+                })
+                .collect(),
+            leaders: BTreeSet::new(),
+            collisions: 0,
+            teleports: 0,
+            emergency_brakes: 0,
+        }
+    }
+
+    fn result(vehicles: Vec<VehicleTrace>, dt: f64) -> CosimResult {
+        CosimResult {
+            sumo_version: String::new(),
+            dt_s: dt,
+            begin_s: 0.0,
+            end_s: 100.0,
+            vehicles: vehicles.into_iter().map(|v| (v.id.clone(), v)).collect(),
+            controlled: BTreeMap::new(),
+            edges: Vec::new(),
+            collisions: 0,
+            teleports: 0,
+            emergency_brakes: 0,
+            wall_s: 0.0,
+            traci_s: 0.0,
+            mpc_s: 0.0,
+            oracle_s: 0.0,
+            steps: 0,
+            round_trips: 0,
+        }
+    }
+
+    /// The fleet's energy compares each vehicle over the stretch it drove in
+    /// both runs: a vehicle that drove twice as far in one run counts there
+    /// for the first half only, and a vehicle of one run only not at all;
+    /// the runs' own totals are reported beside.
+    #[test]
+    fn fleet_energy_is_over_the_stretch_driven_in_both_runs() {
+        let cfg = VehicleConfig::default();
+        let plant = Plant::from_config(&cfg).unwrap();
+        let dt = 0.1;
+        // `b` cruises at 20 m/s in the run (2 000 m) and at 10 m/s in the
+        // baseline (1 000 m); `a` exists in the run only
+        let run = result(
+            vec![trace("a", 15.0, 1001, dt), trace("b", 20.0, 1001, dt)],
+            dt,
+        );
+        let base = result(vec![trace("b", 10.0, 1001, dt)], dt);
+        let (s, vm, bm) = summarize(&cfg, &plant, &run, &base, "constant-accel", 1, 0.0);
+        let f = &s.fleet;
+        assert!(
+            (f.common_km - 1.0).abs() < 1e-9,
+            "common {} km",
+            f.common_km
+        );
+        let b_run = trace_energy(&cfg, &plant, &run.vehicles["b"], dt, 1000.0);
+        let b_base = trace_energy(&cfg, &plant, &base.vehicles["b"], dt, 1000.0);
+        assert!((f.wh_per_km - b_run.0 / 1.0).abs() < 1e-9);
+        assert!((f.baseline_wh_per_km - b_base.0 / 1.0).abs() < 1e-9);
+        // faster cruising costs more per km on the same stretch
+        assert!(f.wh_per_km > f.baseline_wh_per_km);
+        // the runs' totals: everything each run drove
+        let total = |m: &[VehicleMetrics]| {
+            m.iter().map(|x| x.wh).sum::<f64>()
+                / m.iter().map(|x| x.distance_m / 1000.0).sum::<f64>()
+        };
+        assert!((f.run_wh_per_km - total(&vm)).abs() < 1e-9);
+        assert!((f.baseline_run_wh_per_km - total(&bm)).abs() < 1e-9);
+        assert!(
+            (f.run_wh_per_km - f.wh_per_km).abs() > 1.0,
+            "`a` counts in the total only"
+        );
+    }
 }

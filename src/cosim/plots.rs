@@ -133,14 +133,18 @@ pub struct PenetrationRow {
     pub seeds: usize,
     /// Controlled cars (mean per seed).
     pub controlled: f64,
-    /// Fleet Wh/km.
+    /// Fleet Wh/km (each vehicle over the stretch it drove in both runs).
     pub fleet_wh_per_km: f64,
+    /// The same vehicles and stretches with SUMO driving everybody, Wh/km.
+    pub fleet_baseline_wh_per_km: f64,
     /// Controlled cars' Wh/km (NaN at 0 %).
     pub controlled_wh_per_km: f64,
     /// Uncontrolled vehicles' Wh/km (NaN at 100 %).
     pub uncontrolled_wh_per_km: f64,
     /// Mean travel time (vehicles arrived in this run and the baseline), s.
     pub travel_time_mean_s: f64,
+    /// The same vehicles' mean travel time in the baseline, s.
+    pub baseline_travel_time_mean_s: f64,
     /// Mean stops per vehicle.
     pub stops_mean: f64,
     /// Arrived vehicles.
@@ -165,6 +169,7 @@ pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), Pl
             .flat_map(|r| {
                 [
                     r.fleet_wh_per_km,
+                    r.fleet_baseline_wh_per_km,
                     r.controlled_wh_per_km,
                     r.uncontrolled_wh_per_km,
                 ]
@@ -193,6 +198,18 @@ pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), Pl
             .draw()
             .map_err(|e| err(&e))?;
         type Get = fn(&PenetrationRow) -> f64;
+        let base: Vec<(f64, f64)> = rows
+            .iter()
+            .map(|r| (r.penetration, r.fleet_baseline_wh_per_km))
+            .filter(|p| p.1.is_finite())
+            .collect();
+        let grey = RGBColor(120, 120, 120);
+        ch.draw_series(DashedLineSeries::new(base, 8, 5, grey.stroke_width(2)))
+            .map_err(|e| err(&e))?
+            .label("fleet, SUMO driving every vehicle (same stretches)")
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(2))
+            });
         let series: [(&str, RGBColor, Get); 3] = [
             ("fleet", BLACK, |r| r.fleet_wh_per_km),
             ("controlled cars", RGBColor(220, 90, 0), |r| {
@@ -229,8 +246,14 @@ pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), Pl
             .map(|r| (r.penetration, r.travel_time_mean_s))
             .filter(|p| p.1.is_finite())
             .collect();
+        let tt_base: Vec<(f64, f64)> = rows
+            .iter()
+            .map(|r| (r.penetration, r.baseline_travel_time_mean_s))
+            .filter(|p| p.1.is_finite())
+            .collect();
         let (a, b) = tt
             .iter()
+            .chain(tt_base.iter())
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
                 (a.min(p.1), b.max(p.1))
             });
@@ -253,9 +276,26 @@ pub fn penetration_figure(rows: &[PenetrationRow], path: &Path) -> Result<(), Pl
             .label_style(("sans-serif", 13))
             .draw()
             .map_err(|e| err(&e))?;
+        ch.draw_series(DashedLineSeries::new(tt_base, 8, 5, grey.stroke_width(2)))
+            .map_err(|e| err(&e))?
+            .label("SUMO driving every vehicle")
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(2))
+            });
         ch.draw_series(LineSeries::new(tt.clone(), BLACK.stroke_width(2)))
-            .map_err(|e| err(&e))?;
+            .map_err(|e| err(&e))?
+            .label("co-simulation")
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2))
+            });
         ch.draw_series(tt.iter().map(|p| Circle::new(*p, 4, BLACK.filled())))
+            .map_err(|e| err(&e))?;
+        ch.configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
             .map_err(|e| err(&e))?;
         Ok(())
     })

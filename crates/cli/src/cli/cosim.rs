@@ -431,9 +431,11 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
                 seeds: sel.len(),
                 controlled: m(|s| s.fleet.controlled as f64),
                 fleet_wh_per_km: m(|s| s.fleet.wh_per_km),
+                fleet_baseline_wh_per_km: m(|s| s.fleet.baseline_wh_per_km),
                 controlled_wh_per_km: m(|s| s.fleet.controlled_wh_per_km),
                 uncontrolled_wh_per_km: m(|s| s.fleet.uncontrolled_wh_per_km),
                 travel_time_mean_s: m(|s| s.fleet.travel_time_mean_s),
+                baseline_travel_time_mean_s: m(|s| s.fleet.baseline_travel_time_mean_s),
                 stops_mean: m(|s| s.fleet.stops_mean),
                 arrived: m(|s| s.fleet.arrived as f64),
                 collisions: sel.iter().map(|s| s.fleet.collisions).sum(),
@@ -463,6 +465,10 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
         args.seed + args.seeds - 1,
         args.controlled_type
     );
+    let _ = writeln!(
+        md,
+        "Energy: each vehicle over the stretch it drove in both runs; in parentheses the same vehicles and stretches with SUMO driving everybody (the baseline run).\n"
+    );
     let _ = writeln!(md, "| penetration | controlled | fleet Wh/km | controlled Wh/km | SUMO-driven Wh/km | travel time s | stops/veh | arrived | collisions | red crossings | teleports |");
     let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
     // A mean over the seeds: a whole number (one seed) without decimals;
@@ -484,15 +490,25 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
         }
     };
     for r in &rows {
+        let fleet = format!(
+            "{} ({})",
+            value(r.fleet_wh_per_km, 1),
+            value(r.fleet_baseline_wh_per_km, 1)
+        );
+        let travel = format!(
+            "{} ({})",
+            value(r.travel_time_mean_s, 1),
+            value(r.baseline_travel_time_mean_s, 1)
+        );
         let _ = writeln!(
             md,
             "| {:.0} % | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             100.0 * r.penetration,
             mean(r.controlled, 1),
-            value(r.fleet_wh_per_km, 1),
+            fleet,
             value(r.controlled_wh_per_km, 1),
             value(r.uncontrolled_wh_per_km, 1),
-            value(r.travel_time_mean_s, 1),
+            travel,
             value(r.stops_mean, 2),
             mean(r.arrived, 1),
             r.collisions,
