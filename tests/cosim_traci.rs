@@ -300,3 +300,49 @@ fn extra_additional_files_join_the_configurations_own() {
         ty.accel_mps2
     );
 }
+
+/// A `.sumocfg` without `<net-file>`: ecodrive's own check speaks before
+/// either SUMO starts (SUMO's own message would be a failed handshake),
+/// naming the file and the missing `<net-file value=…>`, for the pair of
+/// runs the CLI starts and for a run alone.
+#[test]
+fn a_configuration_without_a_network_is_named_before_sumo_starts() {
+    use ecodrive::cosim::{run, run_with_baseline, CosimOptions};
+    let Some(bin) = cosim_common::sumo() else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("nonet.sumocfg");
+    std::fs::write(
+        &cfg,
+        format!(
+            "<configuration>\n  <input>\n    <route-files value=\"{}\"/>\n  </input>\n</configuration>\n",
+            cosim_common::fixture("red.rou.xml").display()
+        ),
+    )
+    .unwrap();
+    let car = ecodrive::Car::defaults().unwrap();
+    let mut o = CosimOptions::new(
+        bin,
+        SumoInputs::Config(cfg.clone()),
+        dir.path().join("work"),
+    );
+    o.ego = vec!["ego".into()];
+    o.until_s = 5.0;
+    let mut b = o.clone();
+    b.control = false;
+    let named = |e: String| {
+        assert!(e.contains("nonet.sumocfg"), "names the file: {e}");
+        assert!(e.contains("<net-file"), "names the missing element: {e}");
+        assert!(!e.contains("handshake"), "not SUMO's failure: {e}");
+    };
+    let (base, res) = run_with_baseline(&car, &o, &b, &|_, _| {});
+    named(base.unwrap_err().to_string());
+    named(res.unwrap_err().to_string());
+    named(run(&car, &b, &|_| {}).unwrap_err().to_string());
+    named(run(&car, &o, &|_| {}).unwrap_err().to_string());
+    assert!(
+        !dir.path().join("work").join("sumo-baseline.log").exists(),
+        "no SUMO was started"
+    );
+}

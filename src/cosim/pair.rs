@@ -20,6 +20,20 @@ pub fn run_with_baseline(
     Result<CosimResult, CosimError>,
     Result<CosimResult, CosimError>,
 ) {
+    // ecodrive's own check of the inputs first (a configuration without a
+    // network names the file and the missing <net-file>), before either
+    // SUMO starts and fails with its own, less helpful, message
+    let checked = |o: &CosimOptions| o.inputs.net_file().map(|_| ());
+    if checked(baseline).is_err() || checked(control).is_err() {
+        let not_run = |r: Result<(), CosimError>| match r {
+            Err(e) => Err(e),
+            Ok(()) => Err(CosimError::Input {
+                file: "the SUMO inputs".into(),
+                message: "not run: the other run's inputs are not usable".into(),
+            }),
+        };
+        return (not_run(checked(baseline)), not_run(checked(control)));
+    }
     std::thread::scope(|s| {
         let base = s.spawn(|| run(vehicle, baseline, &|t| progress(false, t)));
         let res = run(vehicle, control, &|t| progress(true, t));

@@ -708,9 +708,12 @@ pub fn run(
         }),
         extra_additional,
     };
-    // Only the controlled cars look at the road ahead.
+    // the network named before SUMO starts (its own message on a missing
+    // network is a failed handshake); only the controlled cars read it,
+    // for the road ahead
+    let net_file = opts.inputs.net_file()?;
     let net = if opts.control {
-        let file = opts.inputs.net_file()?;
+        let file = net_file;
         Some(Network::read(&file).map_err(|e| CosimError::Input {
             file: file.display().to_string(),
             message: format!("the SUMO network: {e}"),

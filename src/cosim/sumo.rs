@@ -128,13 +128,17 @@ impl SumoInputs {
     pub fn net_file(&self) -> Result<PathBuf, CosimError> {
         match self {
             Self::Files { net, .. } => Ok(net.clone()),
-            Self::Config(cfg) => match config_value(cfg, "net-file")? {
-                Some(value) => Ok(config_dir(cfg).join(value.trim())),
-                None => Err(CosimError::Input {
-                    file: cfg.display().to_string(),
-                    message: "no <net-file value=\"…\"/> in the configuration: the co-simulation reads the network for the speed limits and grades ahead".into(),
-                }),
-            },
+            Self::Config(cfg) => {
+                // a missing configuration: the same message as at SUMO's start
+                self.check()?;
+                match config_value(cfg, "net-file")? {
+                    Some(value) => Ok(config_dir(cfg).join(value.trim())),
+                    None => Err(CosimError::Input {
+                        file: cfg.display().to_string(),
+                        message: "no <net-file value=\"…\"/> in the configuration: the co-simulation reads the network for the speed limits and grades ahead".into(),
+                    }),
+                }
+            }
         }
     }
 
