@@ -701,24 +701,10 @@ mod tests {
     }
 
     fn result(vehicles: Vec<VehicleTrace>, dt: f64) -> CosimResult {
-        CosimResult {
-            sumo_version: String::new(),
-            dt_s: dt,
-            begin_s: 0.0,
-            end_s: 100.0,
-            vehicles: vehicles.into_iter().map(|v| (v.id.clone(), v)).collect(),
-            controlled: BTreeMap::new(),
-            edges: Vec::new(),
-            collisions: 0,
-            teleports: 0,
-            emergency_brakes: 0,
-            wall_s: 0.0,
-            traci_s: 0.0,
-            mpc_s: 0.0,
-            oracle_s: 0.0,
-            steps: 0,
-            round_trips: 0,
-        }
+        let mut r = CosimResult::empty(dt, 0.0);
+        r.end_s = 100.0;
+        r.vehicles = vehicles.into_iter().map(|v| (v.id.clone(), v)).collect();
+        r
     }
 
     /// The fleet's energy compares each vehicle over the stretch it drove in

@@ -334,6 +334,31 @@ pub struct CosimResult {
     pub round_trips: u64,
 }
 
+impl CosimResult {
+    /// A run of step `dt_s` (s) that begins and, so far, ends at `begin_s`
+    /// (s), with no vehicle yet.
+    pub fn empty(dt_s: f64, begin_s: f64) -> Self {
+        Self {
+            sumo_version: String::new(),
+            dt_s,
+            begin_s,
+            end_s: begin_s,
+            vehicles: BTreeMap::new(),
+            controlled: BTreeMap::new(),
+            edges: Vec::new(),
+            collisions: 0,
+            teleports: 0,
+            emergency_brakes: 0,
+            wall_s: 0.0,
+            traci_s: 0.0,
+            mpc_s: 0.0,
+            oracle_s: 0.0,
+            steps: 0,
+            round_trips: 0,
+        }
+    }
+}
+
 /// The seeded draw of `id`: uniform in [0, 1), a function of (seed, id)
 /// only (FNV-1a then a SplitMix64 finaliser).
 pub fn selection_draw(seed: u64, vehicle: &str) -> f64 {
@@ -782,24 +807,7 @@ fn run_loop(
     let dt = c.dt_s;
     let begin = ctx.sumo.conn.time().map_err(|e| traci_err(0.0, e))?;
     ctx.t = begin;
-    let mut res = CosimResult {
-        sumo_version: String::new(),
-        dt_s: dt,
-        begin_s: begin,
-        end_s: begin,
-        vehicles: BTreeMap::new(),
-        controlled: BTreeMap::new(),
-        edges: Vec::new(),
-        collisions: 0,
-        teleports: 0,
-        emergency_brakes: 0,
-        wall_s: 0.0,
-        traci_s: 0.0,
-        mpc_s: 0.0,
-        oracle_s: 0.0,
-        steps: 0,
-        round_trips: 0,
-    };
+    let mut res = CosimResult::empty(dt, begin);
     let mut edge_ix: HashMap<String, u32> = HashMap::new();
     let mut live: Vec<String>;
     let mut cars: Vec<Controlled> = Vec::new();
