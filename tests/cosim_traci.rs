@@ -40,6 +40,14 @@ fn protocol_against_real_sumo() {
     );
     let c = &mut s.conn;
     assert_eq!(c.time().unwrap(), 0.0);
+    // an empty batch (e.g. a step with no vehicle on the road) costs no
+    // round trip and leaves the connection usable (SUMO answers a message
+    // without commands with nothing: waiting for it would hang)
+    c.set_timeout(Some(std::time::Duration::from_secs(5)))
+        .unwrap();
+    c.run(&Batch::new())
+        .expect("an empty batch returns at once");
+    assert_eq!(c.time().unwrap(), 0.0);
     // step to 64 s: lead (60 s), ego (63 s) and far (45 s) are on the road
     c.step(64.0).unwrap();
     assert!((c.time().unwrap() - 64.0).abs() < 1e-9);

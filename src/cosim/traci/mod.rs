@@ -344,8 +344,16 @@ impl Connection {
         Ok(())
     }
 
-    /// Send a batch; returns each command's typed value.
+    /// Send a batch; returns each command's typed value. An empty batch
+    /// sends nothing (SUMO answers a message without commands with nothing,
+    /// so waiting for its answer would never end).
     pub fn run(&mut self, batch: &Batch) -> Result<Answers, TraciError> {
+        if batch.cmds.is_empty() {
+            return Ok(Answers {
+                buf: Vec::new(),
+                spans: Vec::new(),
+            });
+        }
         let mut body = Vec::new();
         for c in &batch.cmds {
             frame_command(&mut body, c.id, &c.content);
