@@ -121,6 +121,12 @@ pub enum TraciError {
     /// The socket failed (SUMO exited or closed the connection).
     #[error("TraCI connection: {0}")]
     Io(#[from] std::io::Error),
+    /// SUMO did not answer within the connection's read timeout.
+    #[error("SUMO did not answer within {after_s} s (the TraCI read timeout): it is stuck or the machine is overloaded")]
+    Timeout {
+        /// The read timeout, s.
+        after_s: f64,
+    },
     /// SUMO sent something this client does not understand.
     #[error("TraCI protocol: {0}")]
     Protocol(String),
@@ -307,14 +313,28 @@ impl Connection {
         msg.extend_from_slice(&((body.len() + 4) as i32).to_be_bytes());
         msg.extend_from_slice(body);
         self.stream.write_all(&msg)?;
+        let timed_out = |e: std::io::Error, stream: &TcpStream| match e.kind() {
+            std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut => TraciError::Timeout {
+                after_s: stream
+                    .read_timeout()
+                    .ok()
+                    .flatten()
+                    .map_or(f64::NAN, |d| d.as_secs_f64()),
+            },
+            _ => TraciError::Io(e),
+        };
         let mut len = [0u8; 4];
-        self.stream.read_exact(&mut len)?;
+        self.stream
+            .read_exact(&mut len)
+            .map_err(|e| timed_out(e, &self.stream))?;
         let n = i32::from_be_bytes(len);
         if n < 4 {
             return Err(TraciError::Protocol(format!("message length {n} < 4")));
         }
         let mut buf = vec![0u8; n as usize - 4];
-        self.stream.read_exact(&mut buf)?;
+        self.stream
+            .read_exact(&mut buf)
+            .map_err(|e| timed_out(e, &self.stream))?;
         self.round_trips += 1;
         Ok(buf)
     }
