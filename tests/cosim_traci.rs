@@ -218,9 +218,7 @@ fn missing_inputs_and_bad_networks_are_clear_errors() {
 /// length and class.
 #[test]
 fn extra_additional_files_join_the_configurations_own() {
-    use ecodrive::cosim::yielding::{
-        controlled_vtype_xml, ControlledType, TypeValue, CONTROLLED_VTYPE,
-    };
+    use ecodrive::cosim::yielding::{controlled_vtype_xml, ControlledType, CONTROLLED_VTYPE};
     let Some(bin) = cosim_common::sumo() else {
         return;
     };
@@ -282,12 +280,7 @@ fn extra_additional_files_join_the_configurations_own() {
     w.typed_string(CONTROLLED_VTYPE);
     b.set(id::SET_VEHICLE, id::VAR_TYPE, "ego", &w);
     for (var, value) in ty.settings() {
-        let mut w = ecodrive::cosim::traci::wire::Writer::default();
-        match value {
-            TypeValue::F64(x) => w.typed_f64(x),
-            TypeValue::Str(x) => w.typed_string(x),
-        };
-        b.set(id::SET_VEHICLE, var, "ego", &w);
+        b.set(id::SET_VEHICLE, var, "ego", &value.writer());
     }
     c.run(&b).unwrap();
     c.step(0.0).unwrap();

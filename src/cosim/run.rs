@@ -42,7 +42,7 @@ use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
 use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
 use super::yielding::{
     clearing_accel, controlled_vtype_xml, speed_mode as yield_speed_mode, sumo_held, update_zone,
-    ControlledType, TypeValue, Zone, CONTROLLED_VTYPE, SPEED_MODE_FREE, SPEED_MODE_YIELD,
+    ControlledType, Zone, CONTROLLED_VTYPE, SPEED_MODE_FREE, SPEED_MODE_YIELD,
 };
 use super::CosimError;
 use crate::config::VehicleConfig;
@@ -614,11 +614,39 @@ fn leader_param(look: f64) -> Writer {
     w
 }
 
+/// The plant states of a plan's trajectory from `x` at steps 0..=n of `dt`
+/// (the plant stepped with the plan's inputs on a constant `grade` rad;
+/// past the plan's end, or without one, the speed is held).
+fn plan_trajectory(
+    plant: &Plant,
+    x: &PlantState,
+    plan: Option<&Plan>,
+    grade: f64,
+    n: usize,
+    dt: f64,
+) -> Vec<PlantState> {
+    let mut s = *x;
+    let mut out = Vec::with_capacity(n + 1);
+    for k in 0..=n {
+        out.push(s);
+        if k == n {
+            break;
+        }
+        s = match plan.and_then(|p| p.input_at(x.t_s + k as f64 * dt, dt)) {
+            Some(u) => plant.step(&s, &u, grade, dt).next,
+            None => PlantState {
+                d_m: s.d_m + dt * s.v_mps,
+                ..s
+            },
+        };
+    }
+    out
+}
+
 /// A controlled lead's planned trajectory over `n` steps of `dt` from its
-/// plant state `x` (the plant stepped with the plan's inputs on a constant
-/// `grade` rad; past the plan's end the speed is held), as a prediction on
-/// the follower's axis: its rear bumper starts at `rear_m` (m) and moves
-/// as the lead's plan moves it.
+/// plant state `x` ([`plan_trajectory`]), as a prediction on the follower's
+/// axis: its rear bumper starts at `rear_m` (m) and moves as the lead's
+/// plan moves it.
 fn shared_plan_prediction(
     plant: &Plant,
     x: &PlantState,
@@ -628,30 +656,23 @@ fn shared_plan_prediction(
     n: usize,
     dt: f64,
 ) -> Prediction {
-    let mut s = *x;
-    let mut p = Prediction {
-        rear_m: Vec::with_capacity(n + 1),
-        v_mps: Vec::with_capacity(n + 1),
-        a_mps2: Vec::with_capacity(n + 1),
-    };
-    for k in 0..=n {
-        let next = match plan.input_at(x.t_s + k as f64 * dt, dt) {
-            Some(u) => plant.step(&s, &u, grade, dt).next,
-            None => PlantState {
-                d_m: s.d_m + dt * s.v_mps,
-                ..s
-            },
-        };
-        p.rear_m.push(rear_m + (s.d_m - x.d_m));
-        p.v_mps.push(s.v_mps);
-        p.a_mps2.push((next.v_mps - s.v_mps) / dt);
-        s = next;
+    // one step beyond the horizon for the last sample's acceleration
+    let states = plan_trajectory(plant, x, Some(plan), grade, n + 1, dt);
+    Prediction {
+        rear_m: states[..=n]
+            .iter()
+            .map(|s| rear_m + (s.d_m - x.d_m))
+            .collect(),
+        v_mps: states[..=n].iter().map(|s| s.v_mps).collect(),
+        a_mps2: states
+            .windows(2)
+            .map(|w| (w[1].v_mps - w[0].v_mps) / dt)
+            .collect(),
     }
-    p
 }
 
-/// The speed of a plan's trajectory from `x` (the plant stepped with its
-/// inputs; past the plan's end, or without one, the speed is held).
+/// The speed of a plan's trajectory from `x` at steps 0..n
+/// ([`plan_trajectory`]).
 fn plan_speeds(
     plant: &Plant,
     x: &PlantState,
@@ -660,17 +681,10 @@ fn plan_speeds(
     n: usize,
     dt: f64,
 ) -> Vec<f64> {
-    let mut s = *x;
-    let mut out = Vec::with_capacity(n);
-    for k in 0..n {
-        out.push(s.v_mps);
-        let u = plan.and_then(|p| p.input_at(x.t_s + k as f64 * dt, dt));
-        match u {
-            Some(u) => s = plant.step(&s, &u, grade, dt).next,
-            None => s.d_m += dt * s.v_mps,
-        }
-    }
-    out
+    plan_trajectory(plant, x, plan, grade, n, dt)[..n]
+        .iter()
+        .map(|s| s.v_mps)
+        .collect()
 }
 
 /// Run a co-simulation.
@@ -961,12 +975,7 @@ fn run_loop(
                             c.a_max_mps2,
                         );
                         for (var, value) in ty.settings() {
-                            let mut w = Writer::default();
-                            match value {
-                                TypeValue::F64(x) => w.typed_f64(x),
-                                TypeValue::Str(x) => w.typed_string(x),
-                            };
-                            take.set(id::SET_VEHICLE, var, v, &w);
+                            take.set(id::SET_VEHICLE, var, v, &value.writer());
                         }
                         min_gap = c.gap_hard_min_m;
                     }

@@ -120,6 +120,18 @@ pub enum TypeValue<'a> {
     Str(&'a str),
 }
 
+impl TypeValue<'_> {
+    /// The value as a TraCI set command's typed parameter.
+    pub fn writer(&self) -> crate::cosim::traci::wire::Writer {
+        let mut w = crate::cosim::traci::wire::Writer::default();
+        match self {
+            Self::F64(x) => w.typed_f64(*x),
+            Self::Str(x) => w.typed_string(x),
+        };
+        w
+    }
+}
+
 /// Speed mode 0: SUMO applies the set speed with no check.
 pub const SPEED_MODE_FREE: i32 = 0;
 
