@@ -110,6 +110,77 @@ fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
     assert!(v_max <= 13.89 * 1.005, "top speed {v_max}");
 }
 
+/// The reference's protocol on the co-simulation's own baseline: the
+/// baseline run records the controlled car's SUMO-driven trip and the
+/// signal switches, the trip is imported as a replay scenario, and the
+/// closed loop drives behind it. Recording does not change SUMO's run; the
+/// replay's lead is the same trip on the same plant as the co-simulation's
+/// baseline for that car.
+#[test]
+fn the_baseline_trip_of_a_controlled_car_replays_behind_it_with_the_reference_protocol() {
+    use ecodrive::cosim::replay::{replay_all, ReplayRecording};
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("red.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into()];
+    o.until_s = 130.0;
+    let mut plain = o.clone();
+    plain.control = false;
+    let mut b = plain.clone();
+    let rec = ReplayRecording::new(dir.path(), &["ego".into(), "nobody".into()]);
+    b.replay = Some(rec.clone());
+    let base = run(&c.car, &b, &|_| {}).expect("baseline with the recording runs");
+    let base_plain = run(&c.car, &plain, &|_| {}).expect("baseline runs");
+    assert_eq!(base.vehicles.len(), base_plain.vehicles.len());
+    for (id, tr) in &base.vehicles {
+        // compared as printed: unread lane positions are NaN
+        let same = format!("{:?}", tr.samples) == format!("{:?}", base_plain.vehicles[id].samples);
+        assert!(same, "the recording changed the trip of {id}");
+    }
+    let res = run(&c.car, &o, &|_| {}).expect("co-simulation runs");
+    let (s, _, _) = summarize(&c.cfg, &c.plant, &res, &base, "constant-accel", 1, 0.0);
+    let e = &s.controlled[0];
+    assert!(e.complete);
+
+    let net = cosim_common::fixture("small.net.xml");
+    let replays = replay_all(&c.car, &rec, &net, o.seed);
+    assert_eq!(replays.len(), 2);
+    let (id, r) = &replays[0];
+    assert_eq!(id, "ego");
+    let r = r.as_ref().expect("the ego's trip imports");
+    let (sc, rs) = (&r.scenario, &r.summary);
+    assert_eq!(sc.metadata.vehicle_id.as_deref(), Some("ego"));
+    assert_eq!(sc.signals.len(), 2, "J1 (fixed-time) and J2 (actuated)");
+    let rel = |a: f64, b: f64| (a - b).abs() / b;
+    assert!(
+        rel(rs.lead_wh_per_km, e.baseline_wh_per_km) < 0.01,
+        "the replay's lead {} Wh/km against the co-simulation's baseline {}",
+        rs.lead_wh_per_km,
+        e.baseline_wh_per_km
+    );
+    assert!(
+        rel(rs.distance_m, e.common_distance_m) < 0.01,
+        "trip {} m against {} m",
+        rs.distance_m,
+        e.common_distance_m
+    );
+    assert_eq!(rs.collisions + rs.red_crossings, 0);
+    assert!(
+        rs.r_soc_pct > 0.0 && rs.wh_per_km < rs.lead_wh_per_km,
+        "the replay saves against the trip: R_SOC {} %, {} vs {} Wh/km",
+        rs.r_soc_pct,
+        rs.wh_per_km,
+        rs.lead_wh_per_km
+    );
+    // a car that never drove is named, not replayed
+    let (id, r) = &replays[1];
+    assert_eq!(id, "nobody");
+    let err = r.as_ref().expect_err("no trip to import").to_string();
+    assert!(err.contains("nobody"), "{err}");
+}
+
 /// The red approach with the ego of an intelligent-driver type (EIDM, as
 /// the shipped corridor's drivers). In a yield zone SUMO caps the car at
 /// its model's safe speed; the EIDM's carries its whole driving style (its

@@ -22,6 +22,7 @@ fn start(routes: &str, seed: u64, dir: &std::path::Path) -> Option<Sumo> {
         save_rng: true,
         log_file: dir.join("sumo.log"),
         extra_additional: vec![],
+        extra_args: vec![],
     };
     Some(Sumo::start(&opts).expect("SUMO starts"))
 }
@@ -199,6 +200,7 @@ fn missing_inputs_and_bad_networks_are_clear_errors() {
         save_rng: false,
         log_file: dir.path().join("sumo.log"),
         extra_additional: vec![],
+        extra_args: vec![],
     };
     let e = Sumo::start(&mk(dir.path().join("none.net.xml")))
         .unwrap_err()
@@ -254,6 +256,7 @@ fn extra_additional_files_join_the_configurations_own() {
         save_rng: false,
         log_file: d.join("sumo.log"),
         extra_additional: vec![extra],
+        extra_args: vec![],
     };
     let mut s = Sumo::start(&opts).expect("SUMO starts");
     let c = &mut s.conn;

@@ -303,6 +303,9 @@ pub struct ControlledSummary {
     /// Steps inside a junction the car yielded in, driven by the clearing
     /// acceleration instead of the plan.
     pub junction_clear_steps: usize,
+    /// The replay of the car's baseline trip, the reference's protocol
+    /// ([`super::replay`]; None: not recorded or not importable).
+    pub replay: Option<super::replay::ReplaySummary>,
 }
 
 /// The fleet against the baseline.
@@ -565,6 +568,7 @@ pub fn summarize(
             sumo_yield_steps: ct.sumo_yield_steps,
             yield_zone_steps: ct.yield_zone_steps,
             junction_clear_steps: ct.junction_clear_steps,
+            replay: None,
         });
     }
     let both: Vec<(&VehicleMetrics, &VehicleMetrics)> = vm

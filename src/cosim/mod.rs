@@ -10,6 +10,8 @@
 //! - [`run`] — the co-simulation loop (controlled cars on ecodrive's plant,
 //!   everything else on SUMO's models) and its records;
 //! - [`pair`] — the co-simulation and its baseline run side by side;
+//! - [`replay`] — the reference's protocol on the baseline run: a
+//!   controlled car's own SUMO trip as the lead of a closed loop;
 //! - [`state`] — repair of SUMO's saved state before the oracle loads it;
 //! - [`metrics`] — per-vehicle and fleet metrics against the baseline run;
 //! - [`plots`] — the time–space diagram and energy against penetration;
@@ -21,6 +23,7 @@ pub mod pair;
 #[cfg(feature = "figures")]
 pub mod plots;
 pub mod predict;
+pub mod replay;
 pub mod run;
 pub mod signals;
 pub mod state;

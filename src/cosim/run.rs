@@ -37,6 +37,7 @@
 //! SUMO's model: the baseline run.
 
 use super::predict::{self, LeadNow, PredictorKind};
+use super::replay::ReplayRecording;
 use super::signals::{is_fixed_time, link_state, link_timeline};
 use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
 use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
@@ -107,6 +108,10 @@ pub struct CosimOptions {
     /// their planned trajectories), instead of by [`Self::predictor`];
     /// false: every lead is predicted by [`Self::predictor`].
     pub shared_plans: bool,
+    /// In the baseline run (`control: false`): record these cars' trips
+    /// and the signals for their replays ([`super::replay`]); ignored when
+    /// the run controls.
+    pub replay: Option<ReplayRecording>,
 }
 
 /// The controller's options without the wall-clock cap per solve: the
@@ -139,6 +144,7 @@ impl CosimOptions {
             fail_updates_from_s: None,
             right_of_way: true,
             shared_plans: true,
+            replay: None,
         }
     }
 }
@@ -734,6 +740,15 @@ pub fn run(
         })?;
         extra_additional.push(file);
     }
+    // the network named before SUMO starts (its own message on a missing
+    // network is a failed handshake)
+    let net_file = opts.inputs.net_file()?;
+    let mut extra_args = Vec::new();
+    if let Some(rec) = opts.replay.as_ref().filter(|_| !opts.control) {
+        rec.write_additional(&net_file)?;
+        extra_additional.push(rec.additional.clone());
+        extra_args = rec.sumo_args();
+    }
     let launch = LaunchOptions {
         binary: opts.sumo_binary.clone(),
         inputs: opts.inputs.clone(),
@@ -746,11 +761,9 @@ pub fn run(
             "sumo-baseline.log"
         }),
         extra_additional,
+        extra_args,
     };
-    // the network named before SUMO starts (its own message on a missing
-    // network is a failed handshake); only the controlled cars read it,
-    // for the road ahead
-    let net_file = opts.inputs.net_file()?;
+    // only the controlled cars read the network, for the road ahead
     let net = if opts.control {
         let file = net_file;
         Some(Network::read(&file).map_err(|e| CosimError::Input {

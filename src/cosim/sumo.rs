@@ -250,6 +250,9 @@ pub struct LaunchOptions {
     /// Additional files read after the inputs' own (the controlled cars'
     /// vehicle type, [`crate::cosim::yielding::controlled_vtype_xml`]).
     pub extra_additional: Vec<PathBuf>,
+    /// Further command-line options (the replay recording's outputs,
+    /// [`crate::cosim::replay::ReplayRecording::sumo_args`]).
+    pub extra_args: Vec<String>,
 }
 
 /// A running SUMO with its TraCI connection.
@@ -329,6 +332,7 @@ impl Sumo {
                     "--no-step-log",
                     "--duration-log.disable",
                 ])
+                .args(&opts.extra_args)
                 .stdin(Stdio::null())
                 .stdout(Stdio::from(log))
                 .stderr(Stdio::from(log2));

@@ -4,6 +4,7 @@ use anyhow::{bail, Context};
 use ecodrive::config::VehicleConfig;
 use ecodrive::cosim::metrics::{summarize, Summary, VehicleMetrics};
 use ecodrive::cosim::plots::{penetration_figure, time_space, PenetrationRow};
+use ecodrive::cosim::replay::{replay_all, ReplayRecording};
 use ecodrive::cosim::{
     find_sumo, run, run_with_baseline, CosimOptions, CosimResult, PredictorKind, SumoInputs,
 };
@@ -101,6 +102,12 @@ pub struct CosimArgs {
     /// it by that car's current plan, shared over V2V).
     #[arg(long)]
     pub no_shared_plans: bool,
+    /// Skip the replays (default: each car named by --ego also drives the
+    /// reference's protocol behind its own baseline trip, recorded in the
+    /// baseline run: `replay` in summary.json and report.md; penetration
+    /// studies never replay).
+    #[arg(long)]
+    pub no_replay: bool,
 }
 
 fn inputs(a: &CosimArgs) -> anyhow::Result<SumoInputs> {
@@ -190,18 +197,28 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
         r,
         "## Controlled cars (against the same vehicle driven by SUMO, same seed)\n"
     );
-    let _ = writeln!(r, "| id | R_SOC % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
+    let _ = writeln!(r, "| id | R_SOC % | replay R_SOC % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
     let _ = writeln!(
         r,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     );
     for c in &s.controlled {
+        let replay = c
+            .replay
+            .as_ref()
+            .map_or("–".to_string(), |p| format!("{:.1}", p.r_soc_pct));
         let _ = writeln!(
             r,
-            "| {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.1} |",
-            c.id, c.r_soc_pct, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
+            "| {} | {:.1} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.1} |",
+            c.id, c.r_soc_pct, replay, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
             c.stops, c.baseline_stops, c.collisions, c.red_crossings, c.safety_interventions, c.fallbacks,
             c.leader_changes, c.prediction_rmse_m, c.prediction_cost_ms, c.update_mean_ms
+        );
+    }
+    if s.controlled.iter().any(|c| c.replay.is_some()) {
+        let _ = writeln!(
+            r,
+            "\nReplay: the reference's protocol on this run's baseline. The closed loop follows the car's own SUMO-driven trip, with the ideal prediction of that trip and of the signals it met, and is measured against the trip's energy (`replay/ID.json`: `ecodrive run --scenario OUT/replay/ID.json` reruns it)."
         );
     }
     let f = &s.fleet;
@@ -286,6 +303,53 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
     r
 }
 
+/// Replay each recorded car behind its own baseline trip, write its
+/// scenario to `OUT/replay/ID.json` and put its summary into `s`; a car
+/// whose trip cannot be imported is said on stderr and keeps no replay.
+fn attach_replays(
+    car: &ecodrive::Car,
+    rec: &ReplayRecording,
+    inputs: &SumoInputs,
+    seed: u64,
+    out: &Path,
+    s: &mut Summary,
+) -> anyhow::Result<()> {
+    let net = inputs.net_file()?;
+    eprintln!(
+        "replaying {} car(s) behind their baseline trips (the reference's protocol)",
+        rec.vehicles.len()
+    );
+    let dir = out.join("replay");
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    for (id, r) in replay_all(car, rec, &net, seed) {
+        match r {
+            Ok(r) => {
+                let file = dir.join(format!("{}.json", file_stem(&id)));
+                ecodrive::scenario::format::write_path(&r.scenario, &file)?;
+                if let Some(c) = s.controlled.iter_mut().find(|c| c.id == id) {
+                    c.replay = Some(r.summary);
+                }
+            }
+            Err(e) => eprintln!("warning: no replay of `{id}`: {e}"),
+        }
+    }
+    Ok(())
+}
+
+/// `id` as a file name: characters other than ASCII letters, digits, `.`,
+/// `_` and `-` become `_`.
+fn file_stem(id: &str) -> String {
+    id.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
 /// Run `ecodrive cosim`.
 pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode> {
     let sumo = find_sumo(args.sumo_binary.as_deref())?;
@@ -326,6 +390,9 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
         o.penetration = p;
         let mut b = o.clone();
         b.control = false;
+        if !args.no_replay && !args.ego.is_empty() {
+            b.replay = Some(ReplayRecording::new(&args.out, &args.ego));
+        }
         // the two runs are independent: side by side, each with its SUMO
         let bars = indicatif::MultiProgress::new();
         let pb_base = bars.add(progress_bar(
@@ -341,7 +408,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
         pb_base.finish_and_clear();
         pb_run.finish_and_clear();
         let (base, res) = (base?, res?);
-        let (s, vm, bm) = summarize(
+        let (mut s, vm, bm) = summarize(
             cfg,
             &plant,
             &res,
@@ -350,6 +417,9 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
             args.seed,
             p,
         );
+        if let Some(rec) = &b.replay {
+            attach_replays(&car, rec, &b.inputs, args.seed, &args.out, &mut s)?;
+        }
         write_single(&args, &res, &s, &vm, &bm)?;
         print_summary(&s);
         let ok = s
@@ -652,8 +722,12 @@ fn write_single(
 
 fn print_summary(s: &Summary) {
     for c in &s.controlled {
+        let replay = c
+            .replay
+            .as_ref()
+            .map_or(String::new(), |p| format!(" (replay {:.1} %)", p.r_soc_pct));
         println!(
-            "{:<12} R_SOC {:>6.1} %   {:>6.1} Wh/km (SUMO's driver {:>6.1})   travel {:>6.1} s (SUMO {:>6.1})   collisions {}  red {}  safety {}  fallbacks {}  leader changes {}  lead RMSE {:.2} m",
+            "{:<12} R_SOC {:>6.1} %{replay}   {:>6.1} Wh/km (SUMO's driver {:>6.1})   travel {:>6.1} s (SUMO {:>6.1})   collisions {}  red {}  safety {}  fallbacks {}  leader changes {}  lead RMSE {:.2} m",
             c.id, c.r_soc_pct, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
             c.collisions, c.red_crossings, c.safety_interventions, c.fallbacks, c.leader_changes, c.prediction_rmse_m
         );
