@@ -38,7 +38,10 @@
 
 use super::predict::{self, LeadNow, PredictorKind};
 use super::replay::ReplayRecording;
-use super::signals::{is_fixed_time, link_state, link_timeline};
+use super::signals::{
+    is_fixed_time, link_state, link_timeline, own_actuation_s, own_approach_switch,
+    DEFAULT_DETECTOR_GAP_S, DEFAULT_MAX_GAP_S,
+};
 use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
 use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
 use super::yielding::{
@@ -434,6 +437,11 @@ struct TlsNow {
     logic: Logic,
     phase: usize,
     next_switch_s: f64,
+    /// Start of the current phase, s.
+    phase_start_s: f64,
+    /// How long a car's own detection keeps a green of this light going
+    /// past its scheduled switch, s ([`own_actuation_s`]; 0 for fixed-time).
+    own_actuation_s: f64,
     state: String,
 }
 
@@ -461,7 +469,9 @@ struct Ctx<'c> {
     shadow: Option<Sumo>,
     traci_s: f64,
     t: f64,
-    tls_cache: HashMap<String, Logic>,
+    /// Programs by light, with their own-actuation time
+    /// ([`TlsNow::own_actuation_s`]).
+    tls_cache: HashMap<String, (Logic, f64)>,
     lane_cache: HashMap<String, (f64, f64)>,
     /// The network as read from its file, for the road ahead of a
     /// controlled car (speed limits with the junctions' lanes, grades).
@@ -500,6 +510,40 @@ impl Ctx<'_> {
         Ok(v)
     }
 
+    /// [`own_actuation_s`] of the actuated light `tls` from its program's
+    /// `detector-gap` and `max-gap` parameters (SUMO's defaults where a
+    /// program does not set them).
+    fn own_actuation(&mut self, tls: &str) -> Result<f64, CosimError> {
+        let mut b = Batch::new();
+        for key in ["detector-gap", "max-gap"] {
+            let mut w = Writer::default();
+            w.typed_string(key);
+            b.get(id::GET_TL, id::VAR_PARAMETER, tls, Some(&w));
+        }
+        let a = self.run(&b)?;
+        let param = |i: usize, default: f64| -> Result<f64, CosimError> {
+            let text = a.string(i).map_err(|e| traci_err(self.t, e))?;
+            let text = text.trim();
+            if text.is_empty() {
+                return Ok(default);
+            }
+            text.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && *v >= 0.0)
+                .ok_or_else(|| CosimError::Input {
+                    file: format!("traffic light {tls}"),
+                    message: format!(
+                        "parameter `{}`: expected a duration in seconds, found `{text}`",
+                        if i == 0 { "detector-gap" } else { "max-gap" }
+                    ),
+                })
+        };
+        Ok(own_actuation_s(
+            param(0, DEFAULT_DETECTOR_GAP_S)?,
+            param(1, DEFAULT_MAX_GAP_S)?,
+        ))
+    }
+
     /// States of the traffic lights `ids` now (programs cached by id and
     /// program id).
     fn tls_now(&mut self, ids: &BTreeSet<String>) -> Result<HashMap<String, TlsNow>, CosimError> {
@@ -509,22 +553,24 @@ impl Ctx<'_> {
             b.get(id::GET_TL, id::TL_CURRENT_PHASE, t, None);
             b.get(id::GET_TL, id::TL_NEXT_SWITCH, t, None);
             b.get(id::GET_TL, id::TL_CURRENT_PROGRAM, t, None);
+            b.get(id::GET_TL, id::TL_SPENT_DURATION, t, None);
         }
         let a = self.run(&b)?;
         let mut out = HashMap::new();
         for (i, t) in ids.iter().enumerate() {
             let e = |x| traci_err(self.t, x);
-            let state = a.string(4 * i).map_err(e)?;
-            let phase = a.i32(4 * i + 1).map_err(e)?.max(0) as usize;
-            let next_switch_s = a.f64(4 * i + 2).map_err(e)?;
-            let program = a.string(4 * i + 3).map_err(e)?;
+            let state = a.string(5 * i).map_err(e)?;
+            let phase = a.i32(5 * i + 1).map_err(e)?.max(0) as usize;
+            let next_switch_s = a.f64(5 * i + 2).map_err(e)?;
+            let program = a.string(5 * i + 3).map_err(e)?;
+            let spent_s = a.f64(5 * i + 4).map_err(e)?;
             let cached = self
                 .tls_cache
                 .get(t)
-                .filter(|l| l.program_id == program)
+                .filter(|(l, _)| l.program_id == program)
                 .cloned();
-            let logic = match cached {
-                Some(l) => l,
+            let (logic, own_actuation) = match cached {
+                Some(c) => c,
                 None => {
                     let t0 = Instant::now();
                     let logics = self.conn().tls_programs(t).map_err(|x| traci_err(0.0, x))?;
@@ -536,8 +582,13 @@ impl Ctx<'_> {
                             file: format!("traffic light {t}"),
                             message: format!("current program `{program}` not among its programs"),
                         })?;
-                    self.tls_cache.insert(t.clone(), l.clone());
-                    l
+                    let own = if is_fixed_time(&l) {
+                        0.0
+                    } else {
+                        self.own_actuation(t)?
+                    };
+                    self.tls_cache.insert(t.clone(), (l.clone(), own));
+                    (l, own)
                 }
             };
             out.insert(
@@ -546,6 +597,8 @@ impl Ctx<'_> {
                     logic,
                     phase,
                     next_switch_s,
+                    phase_start_s: self.t - spent_s,
+                    own_actuation_s: own_actuation,
                     state,
                 },
             );
@@ -587,14 +640,17 @@ fn signals_of(
         let Some(s) = now.get(&n.tls_id) else {
             continue;
         };
-        let Some(intervals) = link_timeline(
+        let switch_s = own_approach_switch(
             &s.logic,
             s.phase,
             s.next_switch_s,
+            s.phase_start_s,
             n.link_index,
-            t_s,
-            until_s,
-        ) else {
+            s.own_actuation_s,
+        );
+        let Some(intervals) =
+            link_timeline(&s.logic, s.phase, switch_s, n.link_index, t_s, until_s)
+        else {
             continue;
         };
         out.push(Signal {

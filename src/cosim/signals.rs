@@ -13,7 +13,10 @@
 //! (`getNextSwitch`: for an actuated phase the end that the detector
 //! gaps allow so far; traffic arriving later may still extend it up to
 //! `maxDur`), and the following phases last their programmed `duration`
-//! clamped to `[minDur, maxDur]`. The co-simulation measures this
+//! clamped to `[minDur, maxDur]`. A car that reaches its link's detector
+//! before that switch keeps the green for itself ([`own_approach_switch`]):
+//! the switch it plans against is later by the time its detection keeps
+//! the phase going, up to `maxDur`. The co-simulation measures this
 //! prediction's error against the switch SUMO actually makes
 //! ([`crate::cosim::run`] records each predicted next change of a link's
 //! state and the time it happened).
@@ -113,6 +116,49 @@ pub fn link_timeline(
     Some(out)
 }
 
+/// SUMO's defaults of the actuated program's parameters `detector-gap`
+/// (the detectors lie this many seconds at the lane's speed before the
+/// stop line) and `max-gap` (a phase is extended while vehicles pass its
+/// detectors less than this far apart), s.
+pub const DEFAULT_DETECTOR_GAP_S: f64 = 2.0;
+/// See [`DEFAULT_DETECTOR_GAP_S`].
+pub const DEFAULT_MAX_GAP_S: f64 = 3.0;
+
+/// The time a car detected at an actuated light keeps a green going past
+/// the switch scheduled before its detection, s: it crosses the stop line
+/// `detector_gap_s` after its detector (at the lane's speed, sooner than
+/// that never), and the phase lasts `max_gap_s` past the detection.
+pub fn own_actuation_s(detector_gap_s: f64, max_gap_s: f64) -> f64 {
+    detector_gap_s.min(max_gap_s).max(0.0)
+}
+
+/// The switch a car approaching link `link` plans against: SUMO's
+/// scheduled switch `next_switch_s` of the current phase, extended by
+/// `extension_s` ([`own_actuation_s`]) when the program is actuated, the
+/// phase is green for the link and can still be extended (it began at
+/// `phase_start_s`, and it ends by `maxDur` whatever the traffic). A car
+/// that crosses by the extended switch at no more than the lane's speed
+/// has passed its detector by the scheduled one, so the detection that
+/// keeps the green going is its own.
+pub fn own_approach_switch(
+    logic: &Logic,
+    phase: usize,
+    next_switch_s: f64,
+    phase_start_s: f64,
+    link: usize,
+    extension_s: f64,
+) -> f64 {
+    let Some(ph) = logic.phases.get(phase) else {
+        return next_switch_s;
+    };
+    let green = matches!(ph.state.chars().nth(link), Some('G' | 'g'));
+    if is_fixed_time(logic) || !green || !(ph.max_dur_s > ph.min_dur_s) {
+        return next_switch_s;
+    }
+    let latest = phase_start_s + ph.max_dur_s;
+    next_switch_s.max((next_switch_s + extension_s).min(latest))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -157,6 +203,31 @@ mod tests {
         let tl1 = link_timeline(&l, 0, 110.0, 1, 100.0, 150.0).unwrap();
         assert_eq!(tl1[0].state, SignalState::Red);
         assert_eq!(tl1[0].end_s, 113.0);
+    }
+
+    #[test]
+    fn a_car_keeps_an_actuated_green_by_its_own_detection_up_to_max_dur() {
+        let ext = own_actuation_s(DEFAULT_DETECTOR_GAP_S, DEFAULT_MAX_GAP_S);
+        assert_eq!(ext, 2.0);
+        assert_eq!(
+            own_actuation_s(2.0, 1.5),
+            1.5,
+            "the phase ends max-gap after the detection"
+        );
+        let l = logic(3);
+        // phase 0 (green for link 0, 10–40 s) began at 100 s, scheduled to end at 110 s
+        assert_eq!(own_approach_switch(&l, 0, 110.0, 100.0, 0, ext), 112.0);
+        // near maxDur: the phase ends at 140 s whatever the traffic
+        assert_eq!(own_approach_switch(&l, 0, 139.0, 100.0, 0, ext), 140.0);
+        assert_eq!(own_approach_switch(&l, 0, 140.0, 100.0, 0, ext), 140.0);
+        // red for link 1: nothing to keep
+        assert_eq!(own_approach_switch(&l, 0, 110.0, 100.0, 1, ext), 110.0);
+        // a fixed phase (yellow, minDur = maxDur) and a fixed-time program
+        assert_eq!(own_approach_switch(&l, 1, 110.0, 100.0, 0, ext), 110.0);
+        assert_eq!(
+            own_approach_switch(&logic(0), 0, 110.0, 100.0, 0, ext),
+            110.0
+        );
     }
 
     #[test]

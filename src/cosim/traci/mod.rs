@@ -113,6 +113,10 @@ pub mod id {
     pub const TL_COMPLETE_DEFINITION_RYG: u8 = 0x2b;
     /// Absolute time of the next scheduled switch, s.
     pub const TL_NEXT_SWITCH: u8 = 0x2d;
+    /// Time the current phase has been active, s.
+    pub const TL_SPENT_DURATION: u8 = 0x38;
+    /// A generic parameter of an object (the key is a typed string).
+    pub const VAR_PARAMETER: u8 = 0x7e;
 }
 
 /// An error of the TraCI connection.
