@@ -152,7 +152,8 @@ pub fn own_approach_switch(
         return next_switch_s;
     };
     let green = matches!(ph.state.chars().nth(link), Some('G' | 'g'));
-    if is_fixed_time(logic) || !green || !(ph.max_dur_s > ph.min_dur_s) {
+    let extendable = ph.max_dur_s > ph.min_dur_s;
+    if is_fixed_time(logic) || !green || !extendable {
         return next_switch_s;
     }
     let latest = phase_start_s + ph.max_dur_s;
