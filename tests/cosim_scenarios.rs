@@ -168,11 +168,18 @@ fn the_baseline_trip_of_a_controlled_car_replays_behind_it_with_the_reference_pr
     );
     assert_eq!(rs.collisions + rs.red_crossings, 0);
     assert!(
-        rs.r_soc_pct > 0.0 && rs.wh_per_km < rs.lead_wh_per_km,
+        rs.r_soc_pct > 0.0 && rs.saving_pct > 0.0 && rs.wh_per_km < rs.lead_wh_per_km,
         "the replay saves against the trip: R_SOC {} %, {} vs {} Wh/km",
         rs.r_soc_pct,
         rs.wh_per_km,
         rs.lead_wh_per_km
+    );
+    // the saving is over the same stretch: the two Wh/km of that stretch
+    let saving = 100.0 * (1.0 - rs.wh_per_km / rs.lead_wh_per_km);
+    assert!(
+        (rs.saving_pct - saving).abs() < 1e-6,
+        "{} vs {saving}",
+        rs.saving_pct
     );
     // a car that never drove is named, not replayed
     let (id, r) = &replays[1];

@@ -104,9 +104,15 @@ fn xml_attr(text: &str) -> String {
 /// One car's replay: the closed loop behind its own baseline trip.
 #[derive(Debug, Clone, Serialize)]
 pub struct ReplaySummary {
-    /// R_SOC of the closed loop against the trip, %.
+    /// R_SOC of the closed loop against the trip at the trip's end (the
+    /// reference's metric: a closed loop that is still behind at that
+    /// time has spent less for a shorter distance), %.
     pub r_soc_pct: f64,
-    /// Wh/km of the closed loop.
+    /// Saving against the trip over the same stretch of road, % of the
+    /// trip's Wh/km: the like-for-like figure beside the co-simulation's
+    /// R_SOC, which is over the distance both runs drove.
+    pub saving_pct: f64,
+    /// Wh/km of the closed loop over the trip's stretch of road.
     pub wh_per_km: f64,
     /// Wh/km of the trip (the lead) on the plant.
     pub lead_wh_per_km: f64,
@@ -147,6 +153,7 @@ pub fn replay(car: &crate::Car, sc: &Scenario) -> ReplaySummary {
     let s = summarize(car.config(), car.plant(), sc, &res);
     ReplaySummary {
         r_soc_pct: s.r_soc_pct,
+        saving_pct: s.segment_saving_pct,
         wh_per_km: s.ego_wh_per_km,
         lead_wh_per_km: s.lead_wh_per_km,
         collisions: s.collisions,

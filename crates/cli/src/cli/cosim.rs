@@ -197,20 +197,22 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
         r,
         "## Controlled cars (against the same vehicle driven by SUMO, same seed)\n"
     );
-    let _ = writeln!(r, "| id | R_SOC % | replay R_SOC % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
+    let _ = writeln!(r, "| id | R_SOC % | replay R_SOC % | replay saving % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
     let _ = writeln!(
         r,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     );
     for c in &s.controlled {
-        let replay = c
-            .replay
-            .as_ref()
-            .map_or("–".to_string(), |p| format!("{:.1}", p.r_soc_pct));
+        let (replay, saving) = c.replay.as_ref().map_or(("–".into(), "–".into()), |p| {
+            (
+                format!("{:.1}", p.r_soc_pct),
+                format!("{:.1}", p.saving_pct),
+            )
+        });
         let _ = writeln!(
             r,
-            "| {} | {:.1} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.1} |",
-            c.id, c.r_soc_pct, replay, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
+            "| {} | {:.1} | {} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.1} |",
+            c.id, c.r_soc_pct, replay, saving, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
             c.stops, c.baseline_stops, c.collisions, c.red_crossings, c.safety_interventions, c.fallbacks,
             c.leader_changes, c.prediction_rmse_m, c.prediction_cost_ms, c.update_mean_ms
         );
@@ -218,7 +220,7 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
     if s.controlled.iter().any(|c| c.replay.is_some()) {
         let _ = writeln!(
             r,
-            "\nReplay: the reference's protocol on this run's baseline. The closed loop follows the car's own SUMO-driven trip, with the ideal prediction of that trip and of the signals it met, and is measured against the trip's energy (`replay/ID.json`: `ecodrive run --scenario OUT/replay/ID.json` reruns it)."
+            "\nReplay: the reference's protocol on this run's baseline. The closed loop follows the car's own SUMO-driven trip, with the ideal prediction of that trip and of the signals it met, and is measured against the trip's energy: R_SOC at the trip's end as the reference measures it, and the saving over the same stretch of road, the like-for-like figure beside this run's R_SOC (`replay/ID.json`: `ecodrive run --scenario OUT/replay/ID.json` reruns it)."
         );
     }
     let f = &s.fleet;
@@ -722,10 +724,12 @@ fn write_single(
 
 fn print_summary(s: &Summary) {
     for c in &s.controlled {
-        let replay = c
-            .replay
-            .as_ref()
-            .map_or(String::new(), |p| format!(" (replay {:.1} %)", p.r_soc_pct));
+        let replay = c.replay.as_ref().map_or(String::new(), |p| {
+            format!(
+                " (replay R_SOC {:.1} %, saving {:.1} %)",
+                p.r_soc_pct, p.saving_pct
+            )
+        });
         println!(
             "{:<12} R_SOC {:>6.1} %{replay}   {:>6.1} Wh/km (SUMO's driver {:>6.1})   travel {:>6.1} s (SUMO {:>6.1})   collisions {}  red {}  safety {}  fallbacks {}  leader changes {}  lead RMSE {:.2} m",
             c.id, c.r_soc_pct, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
