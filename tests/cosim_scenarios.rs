@@ -188,6 +188,35 @@ fn the_baseline_trip_of_a_controlled_car_replays_behind_it_with_the_reference_pr
     assert!(err.contains("nobody"), "{err}");
 }
 
+/// The oracle's look-ahead runs past the end of a controlled car's trip:
+/// the car leaves the second SUMO there, and the look-ahead stops moving
+/// it (it set the speed of a vehicle SUMO no longer knew, and the run
+/// failed 15 s before the car arrived).
+#[test]
+fn the_oracle_looks_ahead_past_the_end_of_a_controlled_cars_trip() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("red.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into()];
+    o.until_s = 130.0;
+    o.predictor = PredictorKind::Oracle;
+    let res = run(&c.car, &o, &|_| {}).expect("the oracle's run ends");
+    let tr = &res.vehicles["ego"];
+    let arrive = tr.arrive_s.expect("the ego arrives within the run");
+    let ct = &res.controlled["ego"];
+    // updates within one horizon (15 s) of the arrival: their look-aheads
+    // reached past it
+    let last = ct.updates.last().expect("updates").t_s;
+    assert!(
+        last > arrive - 15.0,
+        "last update {last} s, arrival {arrive} s"
+    );
+    assert_eq!(ct.red_crossings, 0);
+    assert!(res.oracle_s > 0.0, "the oracle looked ahead");
+}
+
 /// The red approach with the ego of an intelligent-driver type (EIDM, as
 /// the shipped corridor's drivers). In a yield zone SUMO caps the car at
 /// its model's safe speed; the EIDM's carries its whole driving style (its

@@ -1970,6 +1970,11 @@ fn oracle_lookahead(
     let dt = cfg.controller.dt_s;
     let t = ctx.t;
     let e = |x| traci_err(t, x);
+    // the second SUMO's failures name it, not the main run's log
+    let es = |x| CosimError::SumoRun {
+        t_s: t,
+        message: format!("the oracle's look-ahead SUMO (sumo-oracle.log): {x}"),
+    };
     let t0 = Instant::now();
     ctx.sumo.conn.save_state(state_path).map_err(e)?;
     // SUMO's saved lane-change advices repeat (and grew geometrically when
@@ -1988,7 +1993,7 @@ fn oracle_lookahead(
     };
     // the look-ahead runs in the second SUMO from the main run's state
     // (a loaded state carries no speed mode: the controlled cars get theirs)
-    sh.conn.load_state(state_path).map_err(e)?;
+    sh.conn.load_state(state_path).map_err(es)?;
     let active: Vec<usize> = (0..cars.len()).filter(|&i| cars[i].obs.is_some()).collect();
     {
         let mut b = Batch::new();
@@ -1998,7 +2003,7 @@ fn oracle_lookahead(
             b.set(id::SET_VEHICLE, id::VAR_SPEEDSETMODE, &cars[i].id, &w);
         }
         if !b.is_empty() {
-            sh.conn.run(&b).map_err(e)?;
+            sh.conn.run(&b).map_err(es)?;
         }
     }
     let speeds: Vec<Vec<f64>> = active
@@ -2028,7 +2033,7 @@ fn oracle_lookahead(
             b.get(id::GET_VEHICLE, id::VAR_SPEED, l, None);
         }
         if !b.is_empty() {
-            let a = sh.conn.run(&b).map_err(e)?;
+            let a = sh.conn.run(&b).map_err(es)?;
             for (i, l) in tracked.iter().enumerate() {
                 odo.insert(
                     l.clone(),
@@ -2041,18 +2046,23 @@ fn oracle_lookahead(
     #[allow(clippy::needless_range_loop)] // k indexes each car's speed series
     for k in 0..n {
         let mut b = Batch::new();
+        // a controlled car that reached its destination within the
+        // look-ahead has left the second SUMO
         for (q, &i) in active.iter().enumerate() {
+            if gone.contains(&cars[i].id) {
+                continue;
+            }
             let mut w = Writer::default();
             w.typed_f64(speeds[q][k]);
             b.set(id::SET_VEHICLE, id::VAR_SPEED, &cars[i].id, &w);
         }
         if !b.is_empty() {
-            sh.conn.run(&b).map_err(e)?;
+            sh.conn.run(&b).map_err(es)?;
         }
-        sh.conn.step(0.0).map_err(e)?;
+        sh.conn.step(0.0).map_err(es)?;
         let mut b = Batch::new();
         b.get(id::GET_SIM, id::VAR_ARRIVED_VEHICLES_IDS, "", None);
-        let a = sh.conn.run(&b).map_err(e)?;
+        let a = sh.conn.run(&b).map_err(es)?;
         for v in a.string_list(0).map_err(e)? {
             gone.insert(v);
         }
@@ -2065,7 +2075,7 @@ fn oracle_lookahead(
             b.get(id::GET_VEHICLE, id::VAR_DISTANCE, l, None);
             b.get(id::GET_VEHICLE, id::VAR_SPEED, l, None);
         }
-        let a = sh.conn.run(&b).map_err(e)?;
+        let a = sh.conn.run(&b).map_err(es)?;
         for (i, l) in alive.iter().enumerate() {
             odo.get_mut(*l)
                 .expect("tracked")
