@@ -31,7 +31,7 @@ pub mod sumo;
 pub mod traci;
 pub mod yielding;
 
-pub use pair::run_with_baseline;
+pub use pair::{run_with_baseline, run_with_baseline_then};
 pub use predict::PredictorKind;
 pub use run::{run, CosimOptions, CosimResult};
 pub use sumo::{find_sumo, SumoInputs};

@@ -4,9 +4,9 @@ use anyhow::{bail, Context};
 use ecodrive::config::VehicleConfig;
 use ecodrive::cosim::metrics::{summarize, Summary, VehicleMetrics};
 use ecodrive::cosim::plots::{penetration_figure, time_space, PenetrationRow};
-use ecodrive::cosim::replay::{replay_all, ReplayRecording};
+use ecodrive::cosim::replay::{replay_all, Replay, ReplayRecording};
 use ecodrive::cosim::{
-    find_sumo, run, run_with_baseline, CosimOptions, CosimResult, PredictorKind, SumoInputs,
+    find_sumo, run, run_with_baseline_then, CosimOptions, CosimResult, PredictorKind, SumoInputs,
 };
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -305,25 +305,32 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
     r
 }
 
-/// Replay each recorded car behind its own baseline trip, write its
-/// scenario to `OUT/replay/ID.json` and put its summary into `s`; a car
-/// whose trip cannot be imported is said on stderr and keeps no replay.
-fn attach_replays(
+/// The replays of the cars `rec` recorded in a finished baseline run
+/// (none if the baseline failed).
+fn replays(
     car: &ecodrive::Car,
     rec: &ReplayRecording,
     inputs: &SumoInputs,
     seed: u64,
+    base: &Result<CosimResult, ecodrive::cosim::CosimError>,
+) -> Vec<(String, Result<Replay, ecodrive::cosim::CosimError>)> {
+    match (base, inputs.net_file()) {
+        (Ok(_), Ok(net)) => replay_all(car, rec, &net, seed),
+        _ => Vec::new(),
+    }
+}
+
+/// Write each replay's scenario to `OUT/replay/ID.json` and put its
+/// summary into `s`; a car whose trip could not be imported is said on
+/// stderr and keeps no replay.
+fn attach_replays(
+    replays: Vec<(String, Result<Replay, ecodrive::cosim::CosimError>)>,
     out: &Path,
     s: &mut Summary,
 ) -> anyhow::Result<()> {
-    let net = inputs.net_file()?;
-    eprintln!(
-        "replaying {} car(s) behind their baseline trips (the reference's protocol)",
-        rec.vehicles.len()
-    );
     let dir = out.join("replay");
     std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    for (id, r) in replay_all(car, rec, &net, seed) {
+    for (id, r) in replays {
         match r {
             Ok(r) => {
                 let file = dir.join(format!("{}.json", file_stem(&id)));
@@ -403,10 +410,24 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
             b.until_s.min(1e6),
         ));
         let pb_run = bars.add(progress_bar("co-simulation", 0.0, o.until_s.min(1e6)));
-        let (base, res) = run_with_baseline(&car, &o, &b, &|control, t| {
-            let pb = if control { &pb_run } else { &pb_base };
-            pb.set_position(t.max(0.0) as u64);
-        });
+        // the replays run as soon as the baseline has ended, beside the
+        // co-simulation's last steps
+        let (base, res, replayed) = run_with_baseline_then(
+            &car,
+            &o,
+            &b,
+            &|control, t| {
+                let pb = if control { &pb_run } else { &pb_base };
+                pb.set_position(t.max(0.0) as u64);
+            },
+            |base| match &b.replay {
+                Some(rec) => {
+                    pb_base.set_message("baseline done: replaying");
+                    replays(&car, rec, &b.inputs, args.seed, base)
+                }
+                None => Vec::new(),
+            },
+        );
         pb_base.finish_and_clear();
         pb_run.finish_and_clear();
         let (base, res) = (base?, res?);
@@ -419,9 +440,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
             args.seed,
             p,
         );
-        if let Some(rec) = &b.replay {
-            attach_replays(&car, rec, &b.inputs, args.seed, &args.out, &mut s)?;
-        }
+        attach_replays(replayed.unwrap_or_default(), &args.out, &mut s)?;
         write_single(&args, &res, &s, &vm, &bm)?;
         print_summary(&s);
         let ok = s
