@@ -38,6 +38,15 @@ fn options(routes: &str, dir: &std::path::Path) -> Option<CosimOptions> {
     ))
 }
 
+/// The red approach of `routes`: the ego alone over 130 s (None without
+/// SUMO).
+fn red_approach(routes: &str, dir: &std::path::Path) -> Option<CosimOptions> {
+    let mut o = options(routes, dir)?;
+    o.ego = vec!["ego".into()];
+    o.until_s = 130.0;
+    Some(o)
+}
+
 /// The controlled run and its baseline.
 fn pair(c: &Car, o: &CosimOptions) -> (Summary, CosimResult) {
     let mut b = o.clone();
@@ -59,12 +68,10 @@ fn pair(c: &Car, o: &CosimOptions) -> (Summary, CosimResult) {
 #[test]
 fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("red.rou.xml", dir.path()) else {
+    let Some(o) = red_approach("red.rou.xml", dir.path()) else {
         return;
     };
     let c = car();
-    o.ego = vec!["ego".into()];
-    o.until_s = 130.0;
     let (s, res) = pair(&c, &o);
     let e = &s.controlled[0];
     assert_eq!(e.id, "ego");
@@ -120,12 +127,10 @@ fn red_approach_beats_sumos_driver_through_fixed_time_and_actuated_signals() {
 fn the_baseline_trip_of_a_controlled_car_replays_behind_it_with_the_reference_protocol() {
     use ecodrive::cosim::replay::{replay_all, ReplayRecording};
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("red.rou.xml", dir.path()) else {
+    let Some(o) = red_approach("red.rou.xml", dir.path()) else {
         return;
     };
     let c = car();
-    o.ego = vec!["ego".into()];
-    o.until_s = 130.0;
     let mut plain = o.clone();
     plain.control = false;
     let mut b = plain.clone();
@@ -195,12 +200,10 @@ fn the_baseline_trip_of_a_controlled_car_replays_behind_it_with_the_reference_pr
 #[test]
 fn the_oracle_looks_ahead_past_the_end_of_a_controlled_cars_trip() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("red.rou.xml", dir.path()) else {
+    let Some(mut o) = red_approach("red.rou.xml", dir.path()) else {
         return;
     };
     let c = car();
-    o.ego = vec!["ego".into()];
-    o.until_s = 130.0;
     o.predictor = PredictorKind::Oracle;
     let res = run(&c.car, &o, &|_| {}).expect("the oracle's run ends");
     let tr = &res.vehicles["ego"];
@@ -228,12 +231,10 @@ fn the_oracle_looks_ahead_past_the_end_of_a_controlled_cars_trip() {
 #[test]
 fn an_intelligent_driver_type_does_not_drive_the_controlled_car_in_yield_zones() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("redeidm.rou.xml", dir.path()) else {
+    let Some(o) = red_approach("redeidm.rou.xml", dir.path()) else {
         return;
     };
     let c = car();
-    o.ego = vec!["ego".into()];
-    o.until_s = 130.0;
     assert!(o.right_of_way, "yield zones are on by default");
     let (s, res) = pair(&c, &o);
     let e = &s.controlled[0];
@@ -277,12 +278,10 @@ fn an_intelligent_driver_type_does_not_drive_the_controlled_car_in_yield_zones()
 #[test]
 fn failing_updates_through_an_actuated_light_that_gaps_out_never_cross_on_red() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mut o) = options("red.rou.xml", dir.path()) else {
+    let Some(mut o) = red_approach("red.rou.xml", dir.path()) else {
         return;
     };
     let c = car();
-    o.ego = vec!["ego".into()];
-    o.until_s = 130.0;
     o.fail_updates_from_s = Some(58.0);
     let res = run(&c.car, &o, &|_| {}).expect("co-simulation runs");
     let ct = &res.controlled["ego"];
