@@ -14,7 +14,7 @@
 //! place inside live traffic with a realistic predictor".
 
 use super::CosimError;
-use crate::scenario::sumo::{import, ImportOptions, Network};
+use crate::scenario::sumo::{import_on, ImportOptions, Network};
 use crate::scenario::Scenario;
 use crate::sim::metrics::summarize;
 use crate::sim::{ClosedLoop, SimOptions};
@@ -126,10 +126,12 @@ pub struct ReplaySummary {
     pub distance_m: f64,
 }
 
-/// The replay scenario of `vehicle` from `rec` on the network `net_file`;
-/// `seed` and `sumo_version` go into its metadata.
+/// The replay scenario of `vehicle` from `rec` on the network `net`, read
+/// from `net_file`; `seed` goes into its metadata (SUMO's version comes
+/// from the FCD file).
 pub fn scenario(
     rec: &ReplayRecording,
+    net: &Network,
     net_file: &Path,
     vehicle: &str,
     seed: u64,
@@ -140,9 +142,11 @@ pub fn scenario(
         seed: Some(seed),
         ..ImportOptions::default()
     };
-    import(net_file, &rec.fcd, &rec.tls_log, vehicle, &opts).map_err(|e| CosimError::Input {
-        file: rec.fcd.display().to_string(),
-        message: format!("replay of `{vehicle}`: {e}"),
+    import_on(net, net_file, &rec.fcd, &rec.tls_log, vehicle, &opts).map_err(|e| {
+        CosimError::Input {
+            file: rec.fcd.display().to_string(),
+            message: format!("replay of `{vehicle}`: {e}"),
+        }
     })
 }
 
@@ -183,13 +187,21 @@ pub fn replay_all(
     seed: u64,
 ) -> Vec<(String, Result<Replay, CosimError>)> {
     use rayon::prelude::*;
+    // the network once for all the cars
+    let net = Network::read(net_file).map_err(|e| e.to_string());
     rec.vehicles
         .par_iter()
         .map(|id| {
-            let r = scenario(rec, net_file, id, seed).map(|sc| Replay {
-                summary: replay(car, &sc),
-                scenario: sc,
-            });
+            let r = match &net {
+                Ok(net) => scenario(rec, net, net_file, id, seed).map(|sc| Replay {
+                    summary: replay(car, &sc),
+                    scenario: sc,
+                }),
+                Err(e) => Err(CosimError::Input {
+                    file: net_file.display().to_string(),
+                    message: format!("replay of `{id}`: the SUMO network: {e}"),
+                }),
+            };
             (id.clone(), r)
         })
         .collect()

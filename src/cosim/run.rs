@@ -514,8 +514,9 @@ impl Ctx<'_> {
     /// `detector-gap` and `max-gap` parameters (SUMO's defaults where a
     /// program does not set them).
     fn own_actuation(&mut self, tls: &str) -> Result<f64, CosimError> {
+        const KEYS: [&str; 2] = ["detector-gap", "max-gap"];
         let mut b = Batch::new();
-        for key in ["detector-gap", "max-gap"] {
+        for key in KEYS {
             let mut w = Writer::default();
             w.typed_string(key);
             b.get(id::GET_TL, id::VAR_PARAMETER, tls, Some(&w));
@@ -534,7 +535,7 @@ impl Ctx<'_> {
                     file: format!("traffic light {tls}"),
                     message: format!(
                         "parameter `{}`: expected a duration in seconds, found `{text}`",
-                        if i == 0 { "detector-gap" } else { "max-gap" }
+                        KEYS[i]
                     ),
                 })
         };

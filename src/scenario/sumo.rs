@@ -859,15 +859,28 @@ pub fn import(
     opts: &ImportOptions,
 ) -> Result<Scenario, ScenarioError> {
     let net = Network::read(net_path)?;
+    import_on(&net, net_path, fcd_path, tls_path, vehicle, opts)
+}
+
+/// [`import`] on the network `net` already read from `net_path` (several
+/// vehicles of one run read it once).
+pub fn import_on(
+    net: &Network,
+    net_path: &Path,
+    fcd_path: &Path,
+    tls_path: &Path,
+    vehicle: &str,
+    opts: &ImportOptions,
+) -> Result<Scenario, ScenarioError> {
     let fcd_file = fcd_path.display().to_string();
     let fcd = read_fcd(fcd_path, vehicle)?;
     let dt = check_trajectory(&fcd, &fcd_file, vehicle)?;
     let recs = &fcd.records;
-    let route = trace_route(&net, net_path, &fcd_file, vehicle, recs)?;
+    let route = trace_route(net, net_path, &fcd_file, vehicle, recs)?;
     let t0 = recs[0].time;
     let t_end = recs[recs.len() - 1].time;
     let cover_end = (t_end + opts.lookahead_s).min(fcd.end_time.max(t_end));
-    let signals = signal_timelines(&net, tls_path, &route.crossings, vehicle, t0, cover_end)?;
+    let signals = signal_timelines(net, tls_path, &route.crossings, vehicle, t0, cover_end)?;
     let lead = lead_samples(recs, &route.distance_m, dt);
     let Route {
         lanes,
