@@ -657,6 +657,75 @@ fn without_the_right_of_way_the_same_left_turn_collides() {
     );
 }
 
+/// A vehicle left in the junction when its phase ends (docs/COSIM.md,
+/// "Safety at junctions"): a left turner from N1 (SUMO's driver) waits at
+/// its internal stop point on `:J1_1_0` for 1800 veh/h of oncoming cars
+/// until J1's first phase ends at 42 s, and leaves during the yellow. The
+/// controlled ego comes from the west timed to reach its stop line as its
+/// green begins at 45 s, at speed. SUMO's internal junction lets the
+/// turner go without regard to cars approaching on the next green; the
+/// ego counts its link red while the turner is in the junction, stops at
+/// its line and goes when the turner has cleared.
+#[test]
+fn a_car_arriving_as_its_green_begins_waits_for_a_turner_still_in_the_junction() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("leftover.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into()];
+    o.until_s = 80.0;
+    let res = run(&c.car, &o, &|_| {}).expect("co-simulation runs");
+    let ct = &res.controlled["ego"];
+    let ego = &res.vehicles["ego"];
+    let turner = &res.vehicles["turner"];
+    assert!(ct.junction_holds >= 1, "the ego waited for the turner");
+    assert!(
+        ct.junction_hold_steps >= 10,
+        "{} steps",
+        ct.junction_hold_steps
+    );
+    // the turner was in the junction when the ego's green began
+    let at = |tr: &ecodrive::cosim::run::VehicleTrace, t: f64| {
+        let k = ((t - tr.depart_s) / res.dt_s).round() as usize;
+        tr.samples[k]
+    };
+    let odo_turn_45 = at(turner, 45.0).odo_m;
+    let edge_of = |s: ecodrive::cosim::run::Sample| {
+        (s.edge != ecodrive::cosim::run::NO_EDGE).then(|| res.edges[s.edge as usize].clone())
+    };
+    let t_on = |tr: &ecodrive::cosim::run::VehicleTrace, edge: &str| {
+        tr.samples
+            .iter()
+            .enumerate()
+            .find(|(_, s)| edge_of(**s).as_deref() == Some(edge))
+            .map(|(k, _)| tr.depart_s + k as f64 * res.dt_s)
+    };
+    let turner_out = t_on(turner, "J1_J2").expect("the turner got through");
+    assert!(
+        turner_out > 45.0,
+        "the turner left the junction at {turner_out} s"
+    );
+    assert!(odo_turn_45 > 0.0);
+    // the ego stopped at its line after its green began and entered after
+    // the turner had left
+    let stopped = ct
+        .steps
+        .iter()
+        .filter(|s| s.t_s >= 45.0 && s.t_s <= turner_out)
+        .map(|s| s.v_mps)
+        .fold(f64::INFINITY, f64::min);
+    assert!(stopped < 1.0, "the ego waited at its line: {stopped} m/s");
+    let ego_in = t_on(ego, "J1_J2").expect("the ego got through");
+    assert!(
+        ego_in > turner_out,
+        "ego on J1_J2 at {ego_in} s, turner at {turner_out} s"
+    );
+    assert_eq!(res.collisions, 0, "SUMO counted no collision");
+    assert_eq!(ego.emergency_brakes + turner.emergency_brakes, 0);
+    assert_eq!(ct.red_crossings, 0);
+}
+
 /// The other side of the same junction: a controlled car drives north
 /// through J1 on `G` while SUMO's left turners from N1 must yield to it
 /// (link 1, `g`): they judge its approach (it is registered at the

@@ -180,6 +180,83 @@ fn protocol_against_real_sumo() {
     s.shutdown().unwrap();
 }
 
+/// The junction queries of the right-of-way rules (`cosim::yielding`):
+/// a light's controlled links, a lane's links, an internal lane's foes,
+/// the vehicles on a lane and a vehicle's junction foes, decoded from the
+/// real SUMO on J1 of the small network (link 1 the left turn from N1,
+/// which waits at an internal stop point on `:J1_1_0` and crosses on
+/// `:J1_8_0`; link 5 the through lane from the west).
+#[test]
+fn junction_queries_against_real_sumo() {
+    use ecodrive::cosim::traci::{
+        decode_controlled_links, decode_junction_foes, decode_lane_links, wire::Writer,
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut s) = start("left.rou.xml", 7, dir.path()) else {
+        return;
+    };
+    let c = &mut s.conn;
+    let mut b = Batch::new();
+    b.get(id::GET_TL, id::TL_CONTROLLED_LINKS, "J1", None);
+    b.get(id::GET_LANE, id::LANE_LINKS, ":J1_1_0", None);
+    let mut empty = Writer::default();
+    empty.typed_string("");
+    b.get(id::GET_LANE, id::VAR_FOES, ":J1_5_0", Some(&empty));
+    let a = c.run(&b).unwrap();
+    let links = decode_controlled_links(&mut a.value(0)).unwrap();
+    assert_eq!(links.len(), 8, "J1 has 8 link indices: {links:?}");
+    assert_eq!(links[1].len(), 1);
+    assert_eq!(links[1][0].from_lane, "N1_J1_0");
+    assert_eq!(links[1][0].to_lane, "J1_J2_1");
+    assert_eq!(links[1][0].via_lane, ":J1_1_0");
+    assert_eq!(links[5][0].via_lane, ":J1_5_0");
+    // the left turn continues past its internal junction on `:J1_8_0`,
+    // a minor link
+    let after = decode_lane_links(&mut a.value(1)).unwrap();
+    assert_eq!(after.len(), 1);
+    assert_eq!(after[0].lane, "J1_J2_1");
+    assert_eq!(after[0].via_lane, ":J1_8_0");
+    assert_eq!(after[0].state, "m");
+    // the through lane crosses the turn's second part, not its first
+    let foes = a.string_list(2).unwrap();
+    assert!(foes.iter().any(|l| l == ":J1_8_0"), "{foes:?}");
+    assert!(
+        !foes.iter().any(|l| l == ":J1_1_0" || l == ":J1_5_0"),
+        "{foes:?}"
+    );
+    // at 33 s the ego waits on `:J1_1_0`; the vehicles on that lane
+    c.step(33.0).unwrap();
+    let on = c
+        .get_string_list(id::GET_LANE, id::LAST_STEP_VEHICLE_ID_LIST, ":J1_1_0")
+        .unwrap();
+    assert_eq!(on, vec!["ego".to_string()]);
+    // its junction foes ahead: the side street's cars at J2, whose links
+    // have the right of way over the ego's through link there
+    let jf = c.junction_foes("ego", 400.0).unwrap();
+    let f = jf
+        .iter()
+        .find(|f| f.foe_id.starts_with("sideN2."))
+        .unwrap_or_else(|| panic!("a side-street foe at J2: {jf:?}"));
+    assert!(
+        f.ego_lane.starts_with(":J2_") && f.foe_lane.starts_with(":J2_"),
+        "{f:?}"
+    );
+    assert!(!f.ego_response && f.foe_response, "{f:?}");
+    assert!(
+        f.ego_exit_dist_m > f.ego_dist_m && f.ego_dist_m > 300.0,
+        "{f:?}"
+    );
+    assert!(f.foe_exit_dist_m > f.foe_dist_m, "{f:?}");
+    // the same value from a batch decodes alike
+    let mut p = Writer::default();
+    p.typed_f64(400.0);
+    let mut b = Batch::new();
+    b.get(id::GET_VEHICLE, id::VAR_FOES, "ego", Some(&p));
+    let a = c.run(&b).unwrap();
+    assert_eq!(decode_junction_foes(&mut a.value(0)).unwrap(), jf);
+    s.shutdown().unwrap();
+}
+
 #[test]
 fn missing_inputs_and_bad_networks_are_clear_errors() {
     let Some(bin) = cosim_common::sumo() else {

@@ -282,7 +282,8 @@ pub struct ControlledSummary {
     pub leader_changes: usize,
     /// Distinct leaders.
     pub leaders: Vec<String>,
-    /// Emergency-braking episodes SUMO reported for the car.
+    /// Emergency-braking episodes of the car (steps braking at its
+    /// emergency deceleration or harder, SUMO's warning threshold).
     pub emergency_brakes: usize,
     /// Teleports of the car.
     pub teleports: usize,
@@ -303,6 +304,11 @@ pub struct ControlledSummary {
     /// Steps inside a junction the car yielded in, driven by the clearing
     /// acceleration instead of the plan.
     pub junction_clear_steps: usize,
+    /// Times the car waited before its stop line for a vehicle a phase now
+    /// over had left in the junction (episodes).
+    pub junction_holds: usize,
+    /// Steps of those waits.
+    pub junction_hold_steps: usize,
     /// The replay of the car's baseline trip, the reference's protocol
     /// ([`super::replay`]; None: not recorded or not importable).
     pub replay: Option<super::replay::ReplaySummary>,
@@ -568,6 +574,8 @@ pub fn summarize(
             sumo_yield_steps: ct.sumo_yield_steps,
             yield_zone_steps: ct.yield_zone_steps,
             junction_clear_steps: ct.junction_clear_steps,
+            junction_holds: ct.junction_holds,
+            junction_hold_steps: ct.junction_hold_steps,
             replay: None,
         });
     }
@@ -701,6 +709,7 @@ mod tests {
             collisions: 0,
             teleports: 0,
             emergency_brakes: 0,
+            emergency_decel_mps2: 9.0,
         }
     }
 

@@ -39,14 +39,18 @@
 use super::predict::{self, LeadNow, PredictorKind};
 use super::replay::ReplayRecording;
 use super::signals::{
-    is_fixed_time, link_state, link_timeline, own_actuation_s, own_approach_switch,
+    is_fixed_time, link_state, link_timeline, own_actuation_s, own_approach_switch, red_until,
     DEFAULT_DETECTOR_GAP_S, DEFAULT_MAX_GAP_S,
 };
 use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
-use super::traci::{id, wire::Writer, Answers, Batch, Connection, Logic, NextTls};
+use super::traci::{
+    decode_controlled_links, decode_junction_foes, decode_lane_links, id, wire::Writer, Answers,
+    Batch, Connection, Logic, NextTls,
+};
 use super::yielding::{
-    clearing_accel, controlled_vtype_xml, speed_mode as yield_speed_mode, sumo_held, update_zone,
-    ControlledType, Zone, CONTROLLED_VTYPE, SPEED_MODE_FREE, SPEED_MODE_YIELD,
+    clearing_accel, controlled_vtype_xml, leftover_lanes, occupied, speed_mode as yield_speed_mode,
+    sumo_held, update_zone, ControlledType, Occupant, TlsLinks, Zone, CLEAR_MARGIN_S,
+    CONTROLLED_VTYPE, SPEED_MODE_FREE, SPEED_MODE_YIELD, ZONE_AFTER_M, ZONE_BEFORE_M,
 };
 use super::CosimError;
 use crate::config::VehicleConfig;
@@ -197,8 +201,13 @@ pub struct VehicleTrace {
     pub collisions: usize,
     /// Teleports SUMO started for this vehicle.
     pub teleports: usize,
-    /// Emergency-braking episodes (SUMO: braking beyond its decel).
+    /// Emergency-braking episodes: runs of steps in which the vehicle
+    /// braked at its emergency deceleration or harder (SUMO's
+    /// emergency-braking warning).
     pub emergency_brakes: usize,
+    /// The vehicle's emergency deceleration in SUMO, m/s² (positive; a
+    /// controlled car's is its controlled type's).
+    pub emergency_decel_mps2: f64,
 }
 
 /// One plant step of a controlled car.
@@ -302,6 +311,12 @@ pub struct ControlledTrace {
     /// Steps inside a junction the car yields in, driven by the clearing
     /// acceleration instead of the plan.
     pub junction_clear_steps: usize,
+    /// Times the car waited before its stop line for a foe still in the
+    /// junction ([`occupied`]; episodes).
+    pub junction_holds: usize,
+    /// Steps the car's link counted as red for a foe still in the
+    /// junction.
+    pub junction_hold_steps: usize,
     /// Steps in which SUMO did not have the car on the network (teleport).
     pub missing_steps: usize,
 }
@@ -409,6 +424,20 @@ struct Controlled {
     speed_mode: i32,
     /// SUMO held the car in the step that just ended.
     held: bool,
+    /// The junction ahead is occupied ([`occupied`]): the foe and until
+    /// when (s) its link is planned as red.
+    block: Option<(String, f64)>,
+}
+
+/// The leftover lanes of a car's junction ahead as queried in a step's
+/// batch ([`yielding::leftover_lanes`](super::yielding::leftover_lanes)).
+struct LeftoverQuery {
+    /// Each lane and the index of its vehicle list in the batch.
+    lanes: Vec<(String, usize)>,
+    /// Distance to the stop line, m.
+    stop_m: f64,
+    /// The junction's traffic light.
+    tls: String,
 }
 
 /// What SUMO says about a controlled car at a step.
@@ -473,6 +502,10 @@ struct Ctx<'c> {
     /// ([`TlsNow::own_actuation_s`]).
     tls_cache: HashMap<String, (Logic, f64)>,
     lane_cache: HashMap<String, (f64, f64)>,
+    /// The links of each light, for the occupancy rule.
+    links_cache: HashMap<String, TlsLinks>,
+    /// SUMO's internal foes of each internal lane.
+    foes_cache: HashMap<String, Vec<String>>,
     /// The network as read from its file, for the road ahead of a
     /// controlled car (speed limits with the junctions' lanes, grades).
     net: Option<Network>,
@@ -508,6 +541,97 @@ impl Ctx<'_> {
         );
         self.lane_cache.insert(lane.to_string(), v);
         Ok(v)
+    }
+
+    /// The leftover lanes of link `k` of light `tls` whose state string is
+    /// `state` ([`leftover_lanes`]); the light's links and its lanes'
+    /// internal foes are read from SUMO once.
+    fn leftover(&mut self, tls: &str, k: usize, state: &str) -> Result<Vec<String>, CosimError> {
+        if !self.links_cache.contains_key(tls) {
+            let mut b = Batch::new();
+            b.get(id::GET_TL, id::TL_CONTROLLED_LINKS, tls, None);
+            let a = self.run(&b)?;
+            let links = decode_controlled_links(&mut a.value(0)).map_err(|e| self.err(e))?;
+            // the internal lane past each internal junction
+            let mut after: HashMap<String, String> = HashMap::new();
+            let mut todo: Vec<String> = links
+                .iter()
+                .flatten()
+                .map(|l| l.via_lane.clone())
+                .filter(|v| !v.is_empty())
+                .collect();
+            todo.sort();
+            todo.dedup();
+            while !todo.is_empty() {
+                let mut b = Batch::new();
+                for lane in &todo {
+                    b.get(id::GET_LANE, id::LANE_LINKS, lane, None);
+                }
+                let a = self.run(&b)?;
+                let mut next = Vec::new();
+                for (i, lane) in todo.iter().enumerate() {
+                    let out = decode_lane_links(&mut a.value(i)).map_err(|e| self.err(e))?;
+                    if let Some(l) = out.iter().find(|l| !l.via_lane.is_empty()) {
+                        if !after.contains_key(lane) && !after.values().any(|v| *v == l.via_lane) {
+                            after.insert(lane.clone(), l.via_lane.clone());
+                            next.push(l.via_lane.clone());
+                        }
+                    }
+                }
+                todo = next;
+            }
+            self.links_cache
+                .insert(tls.to_string(), TlsLinks::new(&links, &after));
+        }
+        let own: Vec<String> = self.links_cache[tls]
+            .lanes
+            .get(k)
+            .into_iter()
+            .flatten()
+            .filter(|l| !self.foes_cache.contains_key(*l))
+            .cloned()
+            .collect();
+        if !own.is_empty() {
+            let mut b = Batch::new();
+            for lane in &own {
+                let mut w = Writer::default();
+                w.typed_string("");
+                b.get(id::GET_LANE, id::VAR_FOES, lane, Some(&w));
+            }
+            let a = self.run(&b)?;
+            for (i, lane) in own.into_iter().enumerate() {
+                let foes = a.string_list(i).map_err(|e| self.err(e))?;
+                self.foes_cache.insert(lane, foes);
+            }
+        }
+        Ok(
+            leftover_lanes(k, &self.links_cache[tls], &self.foes_cache, state)
+                .into_iter()
+                .map(str::to_string)
+                .collect(),
+        )
+    }
+
+    /// How far a vehicle at `pos_m` (m) on internal lane `lane` of light
+    /// `tls` drives until its front leaves the junction: the rest of that
+    /// lane and the link's internal lanes after it, m.
+    fn leave_junction_m(&mut self, tls: &str, lane: &str, pos_m: f64) -> Result<f64, CosimError> {
+        let rest: Vec<String> = match self.links_cache.get(tls) {
+            Some(links) => match links.link_of.get(lane) {
+                Some(&k) => links.lanes[k]
+                    .iter()
+                    .skip_while(|l| *l != lane)
+                    .cloned()
+                    .collect(),
+                None => vec![lane.to_string()],
+            },
+            None => vec![lane.to_string()],
+        };
+        let mut m = -pos_m;
+        for l in &rest {
+            m += self.lane(l)?.1;
+        }
+        Ok(m.max(0.0))
     }
 
     /// [`own_actuation_s`] of the actuated light `tls` from its program's
@@ -845,6 +969,8 @@ pub fn run(
         t: 0.0,
         tls_cache: HashMap::new(),
         lane_cache: HashMap::new(),
+        links_cache: HashMap::new(),
+        foes_cache: HashMap::new(),
         net,
         _cfg: cfg,
     };
@@ -896,8 +1022,10 @@ fn run_loop(
     let mut live: Vec<String>;
     let mut cars: Vec<Controlled> = Vec::new();
     let mut prev_colliding: HashSet<String> = HashSet::new();
-    let mut prev_emergency: HashSet<String> = HashSet::new();
+    // vehicles braking at their emergency deceleration in the last step
+    let mut braking_hard: HashSet<String> = HashSet::new();
     let mut tls_log: HashMap<String, Vec<(f64, String)>> = HashMap::new();
+    let mut tls_state_prev: HashMap<String, String> = HashMap::new();
     let mut seen_tls: BTreeSet<String> = BTreeSet::new();
     let ego_set: HashSet<&str> = opts.ego.iter().map(|s| s.as_str()).collect();
     let mut egos_seen: HashSet<String> = HashSet::new();
@@ -923,12 +1051,6 @@ fn run_loop(
             "",
             None,
         );
-        b.get(
-            id::GET_SIM,
-            id::VAR_EMERGENCYSTOPPING_VEHICLES_IDS,
-            "",
-            None,
-        );
         b.get(id::GET_SIM, id::VAR_MIN_EXPECTED_VEHICLES, "", None);
         b.get(id::GET_VEHICLE, id::ID_LIST, "", None);
         let a = ctx.run(&b)?;
@@ -941,9 +1063,8 @@ fn run_loop(
         let arrived = a.string_list(2).map_err(e)?;
         let colliding: HashSet<String> = a.string_list(3).map_err(e)?.into_iter().collect();
         let teleporting = a.string_list(4).map_err(e)?;
-        let emergency: HashSet<String> = a.string_list(5).map_err(e)?.into_iter().collect();
-        let expected = a.i32(6).map_err(e)?;
-        live = a.string_list(7).map_err(e)?;
+        let expected = a.i32(5).map_err(e)?;
+        live = a.string_list(6).map_err(e)?;
         for v in &arrived {
             if let Some(tr) = res.vehicles.get_mut(v) {
                 tr.arrive_s = Some(t);
@@ -968,13 +1089,6 @@ fn run_loop(
             }
         }
         prev_colliding = colliding;
-        for v in emergency.difference(&prev_emergency) {
-            res.emergency_brakes += 1;
-            if let Some(tr) = res.vehicles.get_mut(v) {
-                tr.emergency_brakes += 1;
-            }
-        }
-        prev_emergency = emergency;
         for v in &teleporting {
             res.teleports += 1;
             if let Some(tr) = res.vehicles.get_mut(v) {
@@ -1027,6 +1141,7 @@ fn run_loop(
                         collisions: 0,
                         teleports: 0,
                         emergency_brakes: 0,
+                        emergency_decel_mps2: emergency_decel,
                     },
                 );
                 if selected && opts.control {
@@ -1046,6 +1161,9 @@ fn run_loop(
                         );
                         for (var, value) in ty.settings() {
                             take.set(id::SET_VEHICLE, var, v, &value.writer());
+                        }
+                        if let Some(tr) = res.vehicles.get_mut(v) {
+                            tr.emergency_decel_mps2 = ty.emergency_decel_mps2;
                         }
                         min_gap = c.gap_hard_min_m;
                     }
@@ -1095,6 +1213,8 @@ fn run_loop(
                             sumo_yield_steps: 0,
                             yield_zone_steps: 0,
                             junction_clear_steps: 0,
+                            junction_holds: 0,
+                            junction_hold_steps: 0,
                             missing_steps: 0,
                         },
                         obs: None,
@@ -1103,6 +1223,7 @@ fn run_loop(
                         zone: None,
                         speed_mode: SPEED_MODE_FREE,
                         held: false,
+                        block: None,
                     });
                 }
             }
@@ -1138,17 +1259,61 @@ fn run_loop(
                 b.get(id::GET_VEHICLE, id::VAR_LEADER, v, Some(&lp100));
             }
         }
-        let base = b.len();
         let ctl_live: Vec<usize> = {
             let mut v: Vec<usize> = ctl_ix.values().copied().collect();
             v.sort();
             v
         };
+        // a car before the stop line of its yield zone: the vehicles on the
+        // junction's lanes that a phase now over left there
+        // (yielding::leftover_lanes; the lights' states of the step before;
+        // whatever the car's own light shows, since a car timed to arrive
+        // as its green begins is the one that meets them)
+        let mut left_q: Vec<Option<LeftoverQuery>> = Vec::with_capacity(ctl_live.len());
+        let mut lane_q: HashMap<String, usize> = HashMap::new();
+        let mut ctl_j: Vec<usize> = Vec::with_capacity(ctl_live.len());
         for &ci in &ctl_live {
-            let v = &cars[ci].id;
+            let car = &cars[ci];
+            let v = &car.id;
+            ctl_j.push(b.len());
             b.get(id::GET_VEHICLE, id::VAR_LEADER, v, Some(&lp));
             b.get(id::GET_VEHICLE, id::VAR_NEXT_TLS, v, None);
             b.get(id::GET_VEHICLE, id::VAR_DISTANCE, v, None);
+            let nt = car.obs.as_ref().and_then(|o| o.tls.first());
+            let check = match (car.zone, nt) {
+                (Some(z), Some(nt))
+                    if car.x.d_m < z.stop_m && nt.distance_m <= ZONE_BEFORE_M + 10.0 =>
+                {
+                    tls_state_prev.get(&nt.tls_id).map(|st| {
+                        (
+                            nt.tls_id.clone(),
+                            nt.link_index,
+                            st.clone(),
+                            z.stop_m - car.x.d_m,
+                        )
+                    })
+                }
+                _ => None,
+            };
+            let Some((tls, k, state, stop_m)) = check else {
+                left_q.push(None);
+                continue;
+            };
+            let lanes = ctx.leftover(&tls, k, &state)?;
+            let ix = lanes
+                .into_iter()
+                .map(|lane| {
+                    let i = *lane_q.entry(lane.clone()).or_insert_with(|| {
+                        b.get(id::GET_LANE, id::LAST_STEP_VEHICLE_ID_LIST, &lane, None)
+                    });
+                    (lane, i)
+                })
+                .collect();
+            left_q.push(Some(LeftoverQuery {
+                lanes: ix,
+                stop_m,
+                tls,
+            }));
         }
         let a = ctx.run(&b)?;
         let e = |x| traci_err(t, x);
@@ -1189,10 +1354,40 @@ fn run_loop(
                     edge: NO_EDGE,
                 }
             };
+            // emergency braking: SUMO's warning threshold (a step's
+            // deceleration at or beyond the type's emergency deceleration)
+            let hard = tr.samples.last().is_some_and(|p| {
+                (p.v_mps - speed) / dt >= tr.emergency_decel_mps2 - EMERGENCY_TOL_MPS2
+            });
+            if hard {
+                if braking_hard.insert(v.clone()) {
+                    tr.emergency_brakes += 1;
+                    res.emergency_brakes += 1;
+                }
+            } else {
+                braking_hard.remove(v);
+            }
             tr.samples.push(sample);
         }
+        // (car, stop line m ahead, its light, the vehicles on its leftover
+        // lanes and their lanes)
+        let mut occupants: Vec<(usize, f64, String, BTreeMap<String, String>)> = Vec::new();
         for (q, &ci) in ctl_live.iter().enumerate() {
-            let j = base + 3 * q;
+            if let Some(LeftoverQuery { lanes, stop_m, tls }) = &left_q[q] {
+                let mut on: BTreeMap<String, String> = BTreeMap::new();
+                for (lane, k) in lanes {
+                    for v in a.string_list(*k).map_err(e)? {
+                        on.insert(v, lane.clone());
+                    }
+                }
+                on.remove(&cars[ci].id);
+                if !on.is_empty() {
+                    occupants.push((ci, *stop_m, tls.clone(), on));
+                }
+            }
+        }
+        for (q, &ci) in ctl_live.iter().enumerate() {
+            let j = ctl_j[q];
             let car = &mut cars[ci];
             let tr = &res.vehicles[&car.id];
             let s = tr.samples.last().copied();
@@ -1261,6 +1456,97 @@ fn run_loop(
                 car.obs = None;
                 car.set_speed = None;
                 car.trace.missing_steps += 1;
+            }
+        }
+        // an occupied junction ahead holds the car at its stop line: the
+        // conflicts SUMO reports for the cars with occupants (a vehicle it
+        // does not list, waiting at an internal stop point, still counts)
+        let (foes, lane_pos) = if occupants.is_empty() {
+            (Vec::new(), HashMap::new())
+        } else {
+            let mut fb = Batch::new();
+            for (ci, stop_m, _, _) in &occupants {
+                let mut w = Writer::default();
+                w.typed_f64(stop_m + ZONE_AFTER_M);
+                fb.get(id::GET_VEHICLE, id::VAR_FOES, &cars[*ci].id, Some(&w));
+            }
+            let who: BTreeSet<&String> = occupants.iter().flat_map(|o| o.3.keys()).collect();
+            for v in &who {
+                fb.get(id::GET_VEHICLE, id::VAR_LANEPOSITION, v, None);
+            }
+            let fa = ctx.run(&fb)?;
+            let ex = |x| traci_err(t, x);
+            let foes = (0..occupants.len())
+                .map(|i| decode_junction_foes(&mut fa.value(i)).map_err(ex))
+                .collect::<Result<Vec<_>, _>>()?;
+            let mut pos: HashMap<String, f64> = HashMap::new();
+            for (i, v) in who.into_iter().enumerate() {
+                pos.insert(v.clone(), fa.f64(occupants.len() + i).map_err(ex)?);
+            }
+            (foes, pos)
+        };
+        let mut queried: Vec<bool> = vec![false; cars.len()];
+        for (q, (ci, stop_m, tls, on)) in occupants.iter().enumerate() {
+            queried[*ci] = true;
+            let leader = cars[*ci]
+                .obs
+                .as_ref()
+                .and_then(|o| o.leader.as_ref())
+                .map(|(l, _)| l.clone());
+            let mut occ: Vec<Occupant<'_>> = Vec::with_capacity(on.len());
+            for (v, lane) in on {
+                if Some(v) == leader.as_ref() {
+                    continue;
+                }
+                let length_m = res.vehicles.get(v).map_or(5.0, |tr| tr.length_m);
+                let leave_m =
+                    ctx.leave_junction_m(tls, lane, lane_pos.get(v).copied().unwrap_or(0.0))?
+                        + length_m;
+                occ.push(Occupant {
+                    id: v,
+                    v_mps: obs_speed.get(v.as_str()).copied().unwrap_or(0.0),
+                    length_m,
+                    conflict: foes[q]
+                        .iter()
+                        .filter(|f| f.foe_id == *v)
+                        .max_by(|x, y| x.foe_exit_dist_m.total_cmp(&y.foe_exit_dist_m)),
+                    leave_m,
+                });
+            }
+            let car = &mut cars[*ci];
+            match occupied(*stop_m, car.x.v_mps, c.a_max_mps2, &occ) {
+                Some(o) => {
+                    let until = t + if o.clear_in_s.is_finite() {
+                        o.clear_in_s + CLEAR_MARGIN_S
+                    } else {
+                        HOLD_REVIEW_S
+                    };
+                    let replan = match &car.block {
+                        None => {
+                            car.trace.junction_holds += 1;
+                            true
+                        }
+                        // re-planned when the hold runs out or the
+                        // occupant clears later than planned
+                        Some((_, u)) => t + 0.5 * HOLD_REVIEW_S >= *u || until > *u + 0.5,
+                    };
+                    if replan {
+                        car.block = Some((o.foe_id, until));
+                        car.force_update = true;
+                    }
+                    car.trace.junction_hold_steps += 1;
+                }
+                None if car.block.is_some() => {
+                    car.block = None;
+                    car.force_update = true;
+                }
+                None => {}
+            }
+        }
+        for (ci, car) in cars.iter_mut().enumerate() {
+            if !queried[ci] && car.block.is_some() {
+                car.block = None;
+                car.force_update = true;
             }
         }
         progress(t);
@@ -1335,6 +1621,7 @@ fn run_loop(
             ctx.tls_now(&tls_ids)?
         };
         for (tid, s) in &tls_now {
+            tls_state_prev.insert(tid.clone(), s.state.clone());
             let log = tls_log.entry(tid.clone()).or_default();
             if log.last().is_none_or(|(_, st)| *st != s.state) {
                 log.push((t, s.state.clone()));
@@ -1381,6 +1668,16 @@ fn run_loop(
             let Some(o) = car.obs.clone() else { continue };
             let d = car.x.d_m;
             car.sc.signals = signals_of(&o.tls, &tls_now, d, t, horizon_end, 1000.0);
+            if let (Some((_, until)), Some(z)) = (&car.block, car.zone) {
+                if let Some(sig) = car
+                    .sc
+                    .signals
+                    .iter_mut()
+                    .find(|sg| (sg.stop_line_m - z.stop_m).abs() < 1.0)
+                {
+                    sig.intervals = red_until(&sig.intervals, t, *until);
+                }
+            }
             let (speed_limit, grade) = road_ahead(ctx, &car.id, d, o.slope_rad)?;
             car.sc.speed_limit = speed_limit;
             car.sc.grade = grade;
@@ -1879,6 +2176,14 @@ fn red_light_decel(
     (sig.state_at(arrival) == SignalState::Red && need > decel_mps2 && need <= emergency_decel_mps2)
         .then_some(need)
 }
+
+/// Tolerance of the emergency-braking threshold, m/s² (SUMO rounds a
+/// step's deceleration that equals the emergency deceleration to it).
+const EMERGENCY_TOL_MPS2: f64 = 1e-6;
+
+/// How long a car waits for a foe waiting inside the junction before its
+/// hold is reviewed (it is, every step, and re-planned when it runs out), s.
+const HOLD_REVIEW_S: f64 = 2.0;
 
 /// How far ahead the road is read, m (beyond a 15 s horizon at the
 /// corridor speeds, with room for the speed-limit envelope).

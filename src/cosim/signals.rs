@@ -160,6 +160,70 @@ pub fn own_approach_switch(
     next_switch_s.max((next_switch_s + extension_s).min(latest))
 }
 
+/// `intervals` (a link's timeline from [`link_timeline`]) with the link
+/// red from `t_s` until `until_s` (s): the junction is not to be entered
+/// before then, whatever the light shows (a crossing vehicle still in it:
+/// [`super::yielding::occupied`]). What the timeline said before `t_s`
+/// and after `until_s` stays; equal neighbours are merged.
+pub fn red_until(intervals: &[SignalInterval], t_s: f64, until_s: f64) -> Vec<SignalInterval> {
+    if until_s <= t_s {
+        return intervals.to_vec();
+    }
+    let mut out: Vec<SignalInterval> = Vec::with_capacity(intervals.len() + 2);
+    let push = |iv: SignalInterval, out: &mut Vec<SignalInterval>| {
+        if iv.end_s <= iv.start_s {
+            return;
+        }
+        match out.last_mut() {
+            Some(last) if last.state == iv.state && (last.end_s - iv.start_s).abs() < 1e-9 => {
+                last.end_s = iv.end_s;
+            }
+            _ => out.push(iv),
+        }
+    };
+    for iv in intervals.iter().filter(|iv| iv.start_s < t_s) {
+        push(
+            SignalInterval {
+                end_s: iv.end_s.min(t_s),
+                ..*iv
+            },
+            &mut out,
+        );
+    }
+    let first = intervals.first().map_or(t_s, |iv| iv.start_s.min(t_s));
+    push(
+        SignalInterval {
+            start_s: t_s.max(first),
+            end_s: until_s,
+            state: SignalState::Red,
+        },
+        &mut out,
+    );
+    for iv in intervals.iter().filter(|iv| iv.end_s > until_s) {
+        push(
+            SignalInterval {
+                start_s: iv.start_s.max(until_s),
+                ..*iv
+            },
+            &mut out,
+        );
+    }
+    if intervals.last().is_none_or(|iv| iv.end_s <= until_s) {
+        // the timeline ended within the hold: its last state follows it
+        if let Some(last) = intervals.last() {
+            push(
+                SignalInterval {
+                    start_s: until_s,
+                    end_s: until_s + 1.0,
+                    state: last.state,
+                },
+                &mut out,
+            );
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -241,5 +305,40 @@ mod tests {
         assert_eq!(tl[1].end_s - tl[1].start_s, 50.0);
         assert!(link_timeline(&l, 0, 101.0, 7, 100.0, 200.0).is_none());
         assert!(link_timeline(&l, 9, 101.0, 0, 100.0, 200.0).is_none());
+    }
+
+    #[test]
+    fn a_hold_is_red_until_its_end_and_leaves_the_rest_of_the_timeline() {
+        let iv = |a: f64, b: f64, st: SignalState| SignalInterval {
+            start_s: a,
+            end_s: b,
+            state: st,
+        };
+        use SignalState::{Green as G, Red as R, Yellow as Y};
+        let tl = vec![
+            iv(100.0, 110.0, G),
+            iv(110.0, 113.0, Y),
+            iv(113.0, 140.0, R),
+        ];
+        // a hold within the green: red, then the rest of the green
+        let h = red_until(&tl, 100.0, 104.0);
+        assert_eq!(h[0], iv(100.0, 104.0, R));
+        assert_eq!(h[1], iv(104.0, 110.0, G));
+        assert_eq!(&h[2..], &tl[1..]);
+        // a hold into the red merges with it
+        let h = red_until(&tl, 100.0, 120.0);
+        assert_eq!(h, vec![iv(100.0, 140.0, R)]);
+        // past the timeline's end: the last state follows the hold
+        let h = red_until(&[iv(100.0, 110.0, G)], 100.0, 115.0);
+        assert_eq!(h, vec![iv(100.0, 115.0, R), iv(115.0, 116.0, G)]);
+        // what lay before the hold stays; an empty hold changes nothing
+        let h = red_until(&tl, 105.0, 107.0);
+        assert_eq!(h[0], iv(100.0, 105.0, G));
+        assert_eq!(h[1], iv(105.0, 107.0, R));
+        assert_eq!(h[2], iv(107.0, 110.0, G));
+        assert_eq!(red_until(&tl, 105.0, 105.0), tl);
+        for w in h.windows(2) {
+            assert_eq!(w[0].end_s, w[1].start_s, "contiguous: {h:?}");
+        }
     }
 }

@@ -16,6 +16,12 @@
 //! clears the junction at the controller's acceleration bound
 //! ([`clearing_accel`]).
 //!
+//! Before its stop line, a car in a yield zone also waits while the
+//! junction is occupied ([`occupied`]): while a foe that entered the
+//! junction before it (a left turner still waiting at its internal stop
+//! point when its phase has ended, a late crosser) has not cleared the
+//! car's path, the car's link counts as red.
+//!
 //! SUMO's safe speed is its car-following model's next speed. For the
 //! intelligent-driver family (IDM, EIDM) that speed carries the model's
 //! whole driving style (its desired gap, its acceleration and comfortable
@@ -29,6 +35,9 @@
 //! hard limits or the right of way would; the car keeps its own length,
 //! class, and takes the controller's acceleration limits
 //! ([`ControlledType`]).
+
+use super::traci::{ControlledLink, JunctionFoe};
+use std::collections::HashMap;
 
 /// The vehicle type a controlled car takes in SUMO.
 pub const CONTROLLED_VTYPE: &str = "ecodrive.controlled";
@@ -235,9 +244,341 @@ pub fn sumo_held(set_mps: f64, sumo_mps: f64) -> bool {
     sumo_mps < set_mps - HOLD_TOLERANCE_MPS
 }
 
+/// The links of a traffic light as the occupancy rule reads them
+/// ([`leftover_lanes`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TlsLinks {
+    /// Per link index: the incoming lanes.
+    pub from_lanes: Vec<Vec<String>>,
+    /// Per link index: its internal lanes (each via lane and, past an
+    /// internal junction, the lane after it).
+    pub lanes: Vec<Vec<String>>,
+    /// The link index of each internal lane.
+    pub link_of: HashMap<String, usize>,
+}
+
+impl TlsLinks {
+    /// From SUMO's controlled links (per link index) and, for each via
+    /// lane, the internal lane that follows it past an internal junction.
+    pub fn new(links: &[Vec<ControlledLink>], after: &HashMap<String, String>) -> Self {
+        let mut out = Self::default();
+        for (k, ls) in links.iter().enumerate() {
+            let mut from = Vec::new();
+            let mut lanes = Vec::new();
+            for l in ls {
+                from.push(l.from_lane.clone());
+                let mut via = l.via_lane.as_str();
+                while !via.is_empty() && !lanes.iter().any(|x: &String| x == via) {
+                    lanes.push(via.to_string());
+                    out.link_of.insert(via.to_string(), k);
+                    via = after.get(via).map_or("", |s| s.as_str());
+                }
+            }
+            out.from_lanes.push(from);
+            out.lanes.push(lanes);
+        }
+        out
+    }
+}
+
+/// The internal lanes on which a vehicle left in the junction from an
+/// earlier phase could meet a car on link `k` of a light (`links`) whose
+/// state string is now `state`: the internal foes of the car's own lanes
+/// (SUMO's `lane.getInternalFoes`, by `foes_of`) that belong to links not
+/// green now, other than those from the car's own incoming lanes (they
+/// diverge from its lane; the vehicle on them was its leader), with the
+/// internal lanes of the same link that lead to them (a left turner waits
+/// at its internal stop point on a lane before the one that crosses).
+pub fn leftover_lanes<'a>(
+    k: usize,
+    links: &'a TlsLinks,
+    foes_of: &'a HashMap<String, Vec<String>>,
+    state: &str,
+) -> Vec<&'a str> {
+    let (Some(own), Some(from)) = (links.lanes.get(k), links.from_lanes.get(k)) else {
+        return Vec::new();
+    };
+    let states: Vec<char> = state.chars().collect();
+    let mut out: Vec<&str> = Vec::new();
+    for lane in own {
+        for f in foes_of.get(lane).into_iter().flatten() {
+            let Some(&kf) = links.link_of.get(f) else {
+                continue;
+            };
+            let green = states
+                .get(kf)
+                .is_none_or(|c| matches!(c, 'G' | 'g' | 'O' | 'o'));
+            let same_source = links
+                .from_lanes
+                .get(kf)
+                .is_some_and(|fl| fl.iter().any(|l| from.contains(l)));
+            if green || same_source {
+                continue;
+            }
+            let chain = &links.lanes[kf];
+            let upto = chain.iter().position(|l| l == f).map_or(0, |i| i + 1);
+            for l in &chain[..upto] {
+                if !out.contains(&l.as_str()) {
+                    out.push(l);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// A vehicle on one of a car's leftover lanes ([`leftover_lanes`]) and,
+/// when SUMO lists it among the car's junction foes, the conflict.
+#[derive(Debug, Clone, Copy)]
+pub struct Occupant<'a> {
+    /// The vehicle's id.
+    pub id: &'a str,
+    /// Its speed, m/s.
+    pub v_mps: f64,
+    /// Its length, m.
+    pub length_m: f64,
+    /// The conflict SUMO reports for it (the one it clears last); `None`
+    /// when SUMO lists none (a vehicle waiting at an internal stop point
+    /// does not announce its next link).
+    pub conflict: Option<&'a JunctionFoe>,
+    /// How far it drives until its rear has left the junction's internal
+    /// lanes, m (the rest of its lanes through the junction plus its
+    /// length): when SUMO lists no conflict, the bound of its clearing.
+    pub leave_m: f64,
+}
+
+/// A junction the controlled car must not enter yet.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Occupied {
+    /// The vehicle still in the junction (the one clearing last).
+    pub foe_id: String,
+    /// When it is expected to have cleared the conflict, s from now
+    /// (infinite: it is waiting inside the junction, or its conflict is
+    /// unknown, and it may move off at any moment).
+    pub clear_in_s: f64,
+}
+
+/// How much earlier than the controlled car can reach a conflict a
+/// vehicle still in the junction must have cleared it, s.
+pub const CLEAR_MARGIN_S: f64 = 1.5;
+
+/// Speed below which a vehicle inside the junction counts as waiting
+/// there (it may move off at any moment), m/s.
+pub const WAITING_MPS: f64 = 0.5;
+
+/// Whether the junction ahead of a controlled car is occupied: the car is
+/// `stop_m` (m) before its stop line at `v_mps` (m/s), accelerating at
+/// most at `a_max_mps2` (m/s²), and `occupants` are the vehicles on its
+/// leftover lanes ([`leftover_lanes`]).
+///
+/// SUMO decides the right of way of vehicles approaching a junction, and
+/// a signal separates the movements that cross. A vehicle left in the
+/// junction from an earlier phase is another matter: a permissive left
+/// turner still waiting at its internal stop point when its phase has
+/// ended. Its internal junction lets it go as soon as the internal lanes
+/// crossing its path are empty, without regard to a car still approaching
+/// on the new green, and that car finds it in its path. A careful driver
+/// waits until the junction is clear: so does the controlled car. An
+/// occupant counts unless SUMO's conflict shows its rear out of the
+/// conflict area, or, at its present speed, it will have cleared the
+/// conflict (without a conflict from SUMO: the junction,
+/// [`Occupant::leave_m`]) [`CLEAR_MARGIN_S`] before the car could reach
+/// it (its conflict, or else its stop line).
+pub fn occupied(
+    stop_m: f64,
+    v_mps: f64,
+    a_max_mps2: f64,
+    occupants: &[Occupant<'_>],
+) -> Option<Occupied> {
+    let mut out: Option<Occupied> = None;
+    for o in occupants {
+        let (clear_m, reach_m) = match o.conflict {
+            Some(c) => (c.foe_exit_dist_m + o.length_m, c.ego_dist_m),
+            None => (o.leave_m, stop_m),
+        };
+        if clear_m <= 0.0 {
+            continue;
+        }
+        let clear_in_s = if o.v_mps > WAITING_MPS {
+            clear_m / o.v_mps
+        } else {
+            f64::INFINITY
+        };
+        let reach_s = earliest_arrival_s(reach_m, v_mps, a_max_mps2);
+        if clear_in_s + CLEAR_MARGIN_S <= reach_s {
+            continue;
+        }
+        if out.as_ref().is_none_or(|x| clear_in_s > x.clear_in_s) {
+            out = Some(Occupied {
+                foe_id: o.id.to_string(),
+                clear_in_s,
+            });
+        }
+    }
+    out
+}
+
+/// The earliest time a car at `v_mps` (m/s) accelerating at `a_mps2`
+/// (m/s²) covers `dist_m` (m), s.
+pub fn earliest_arrival_s(dist_m: f64, v_mps: f64, a_mps2: f64) -> f64 {
+    let (d, v) = (dist_m.max(0.0), v_mps.max(0.0));
+    if a_mps2 <= 0.0 {
+        return if v > 0.0 { d / v } else { f64::INFINITY };
+    }
+    (-v + (v * v + 2.0 * a_mps2 * d).sqrt()) / a_mps2
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn conflict(foe: &str, ego_dist: f64, foe_exit: f64) -> JunctionFoe {
+        JunctionFoe {
+            foe_id: foe.into(),
+            ego_dist_m: ego_dist,
+            foe_dist_m: foe_exit - 3.0,
+            ego_exit_dist_m: ego_dist + 3.2,
+            foe_exit_dist_m: foe_exit,
+            ego_lane: ":J6_11_1".into(),
+            foe_lane: ":J6_16_0".into(),
+            ego_response: true,
+            foe_response: true,
+        }
+    }
+
+    /// The corridor's J6, in part: link 9 a left turn from S6 (via
+    /// `:J6_9_0`, then `:J6_16_0` past its internal junction), links 10
+    /// and 11 a right turn and the through lane from `J5_J6.-60_0`.
+    fn j6() -> (TlsLinks, HashMap<String, Vec<String>>) {
+        let cl = |f: &str, t: &str, v: &str| ControlledLink {
+            from_lane: f.into(),
+            to_lane: t.into(),
+            via_lane: v.into(),
+        };
+        let mut links: Vec<Vec<ControlledLink>> = vec![vec![]; 9];
+        links.push(vec![cl("S6_J6_0", "J6_J5_1", ":J6_9_0")]);
+        links.push(vec![cl("J5_J6.-60_0", "J6_S6_0", ":J6_10_0")]);
+        links.push(vec![cl("J5_J6.-60_0", "J6_J7_0", ":J6_11_0")]);
+        let after: HashMap<String, String> =
+            [(":J6_9_0".to_string(), ":J6_16_0".to_string())].into();
+        let foes: HashMap<String, Vec<String>> = [(
+            ":J6_11_0".to_string(),
+            vec![
+                ":J6_16_0".to_string(),
+                ":J6_9_0".to_string(),
+                ":J6_10_0".to_string(),
+                ":J6_1_0".to_string(),
+            ],
+        )]
+        .into();
+        (TlsLinks::new(&links, &after), foes)
+    }
+
+    #[test]
+    fn the_leftover_lanes_are_crossing_lanes_of_links_not_green_now() {
+        let (links, foes) = j6();
+        assert_eq!(links.link_of[":J6_16_0"], 9);
+        assert_eq!(links.lanes[9], vec![":J6_9_0", ":J6_16_0"]);
+        // the through lane's green, the left turn's red: the turner's lanes
+        // (not the right turn from the car's own lane; not an unknown lane)
+        let state = "rrrGGGrrrrGGGr";
+        // (`:J6_9_0`, where the turner waits, leads to `:J6_16_0`)
+        assert_eq!(
+            leftover_lanes(11, &links, &foes, state),
+            vec![":J6_9_0", ":J6_16_0"]
+        );
+        // the turner's phase green as well (a permissive conflict): SUMO's
+        // right of way, not a leftover
+        let both = "rrrGGGrrrgGGGr";
+        assert!(leftover_lanes(11, &links, &foes, both).is_empty());
+        // a link index the light does not have: nothing
+        assert!(leftover_lanes(40, &links, &foes, state).is_empty());
+    }
+
+    #[test]
+    fn a_vehicle_left_in_the_junction_holds_a_car_that_could_reach_it() {
+        // the corridor's case: a left turner waiting at its internal stop
+        // point, unlisted by SUMO, a car 2 m before its line at 4.8 m/s
+        let waiting = Occupant {
+            id: "x6_sw.2",
+            v_mps: 0.0,
+            length_m: 4.8,
+            conflict: None,
+            leave_m: 21.4 + 4.8,
+        };
+        let o = occupied(2.0, 4.8, 2.5, &[waiting]).expect("held");
+        assert_eq!(o.foe_id, "x6_sw.2");
+        assert!(o.clear_in_s.is_infinite());
+        // a listed occupant whose rear has left the conflict does not hold
+        let gone = conflict("x6_sw.2", 8.0, -5.0);
+        let out = Occupant {
+            conflict: Some(&gone),
+            v_mps: 6.0,
+            ..waiting
+        };
+        assert_eq!(occupied(2.0, 4.8, 2.5, &[out]), None);
+        // a moving occupant clearing well before the car can get there
+        // does not hold it; one clearing as the car gets there does
+        let far = conflict("x6_sw.2", 60.0, 6.0);
+        let moving = Occupant {
+            conflict: Some(&far),
+            v_mps: 8.0,
+            ..waiting
+        };
+        assert_eq!(
+            occupied(55.0, 10.0, 2.5, &[moving]),
+            None,
+            "clears in 1.35 s, the car needs 4.6 s"
+        );
+        let near = conflict("x6_sw.2", 8.0, 6.0);
+        let o = occupied(
+            2.0,
+            10.0,
+            2.5,
+            &[Occupant {
+                conflict: Some(&near),
+                ..moving
+            }],
+        )
+        .expect("the car is 0.7 s away");
+        assert!((o.clear_in_s - 10.8 / 8.0).abs() < 1e-12);
+        // of several, the one clearing last
+        let late = Occupant {
+            id: "late",
+            ..waiting
+        };
+        let both = [
+            Occupant {
+                conflict: Some(&near),
+                ..moving
+            },
+            late,
+        ];
+        assert_eq!(occupied(2.0, 10.0, 2.5, &both).unwrap().foe_id, "late");
+        assert_eq!(occupied(2.0, 10.0, 2.5, &[]), None);
+        // unlisted and moving: it counts until it can have left the
+        // junction, at its speed, before the car could reach the stop line
+        let leaving = Occupant {
+            v_mps: 8.0,
+            leave_m: 10.0,
+            ..waiting
+        };
+        assert!(
+            occupied(2.0, 10.0, 2.5, &[leaving]).is_some(),
+            "1.25 s to leave, 0.2 s away"
+        );
+        assert_eq!(occupied(60.0, 10.0, 2.5, &[leaving]), None, "4.9 s away");
+    }
+
+    #[test]
+    fn the_earliest_arrival_accelerates_from_the_present_speed() {
+        assert!((earliest_arrival_s(8.0, 0.0, 2.0) - 8f64.sqrt()).abs() < 1e-12);
+        assert!((earliest_arrival_s(10.0, 10.0, 0.0) - 1.0).abs() < 1e-12);
+        assert_eq!(earliest_arrival_s(10.0, 0.0, 0.0), f64::INFINITY);
+        // d = v t + a t²/2 at the returned t
+        let t = earliest_arrival_s(30.0, 5.0, 2.5);
+        assert!((5.0 * t + 1.25 * t * t - 30.0).abs() < 1e-9);
+    }
 
     #[test]
     fn signals_within_reach_open_a_zone_permissive_ones_mark_it() {

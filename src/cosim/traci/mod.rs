@@ -40,6 +40,9 @@ pub mod id {
     pub const ID_LIST: u8 = 0x00;
     /// Slope at the vehicle's position, degrees.
     pub const VAR_SLOPE: u8 = 0x36;
+    /// The conflicts at the junctions ahead of a vehicle within a distance
+    /// (m, a typed double): [`super::JunctionFoe`] per foe and conflict.
+    pub const VAR_FOES: u8 = 0x37;
     /// Speed, m/s.
     pub const VAR_SPEED: u8 = 0x40;
     /// Lane / vehicle maximum speed, m/s.
@@ -111,6 +114,13 @@ pub mod id {
     pub const TL_CURRENT_PROGRAM: u8 = 0x29;
     /// Complete program definitions.
     pub const TL_COMPLETE_DEFINITION_RYG: u8 = 0x2b;
+    /// The lanes of each link of a light: (incoming, outgoing, via) per
+    /// link, by link index.
+    pub const TL_CONTROLLED_LINKS: u8 = 0x27;
+    /// Lane variable: the ids of the vehicles on it in the last step.
+    pub const LAST_STEP_VEHICLE_ID_LIST: u8 = 0x12;
+    /// Lane variable: the links leaving it (lane, via lane, priority, …).
+    pub const LANE_LINKS: u8 = 0x33;
     /// Absolute time of the next scheduled switch, s.
     pub const TL_NEXT_SWITCH: u8 = 0x2d;
     /// Time the current phase has been active, s.
@@ -245,6 +255,36 @@ pub struct NextTls {
     pub distance_m: f64,
     /// Current state character of the link (`G g y r …`).
     pub state: char,
+}
+
+/// A conflict at a junction ahead of a vehicle (SUMO's
+/// `vehicle.getJunctionFoes`): a foe vehicle approaching, or inside the
+/// junction on, an internal lane that crosses or merges with the
+/// vehicle's own internal lane.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JunctionFoe {
+    /// The foe vehicle's id.
+    pub foe_id: String,
+    /// Distance from the vehicle's front to the conflict point, m.
+    pub ego_dist_m: f64,
+    /// Distance from the foe's front to the conflict point, m (negative:
+    /// past it).
+    pub foe_dist_m: f64,
+    /// Distance from the vehicle's front to the far side of the conflict
+    /// area, m.
+    pub ego_exit_dist_m: f64,
+    /// Distance from the foe's front to the far side of the conflict area,
+    /// m (negative: its front has left it).
+    pub foe_exit_dist_m: f64,
+    /// The vehicle's internal lane of the conflict.
+    pub ego_lane: String,
+    /// The foe's internal lane of the conflict.
+    pub foe_lane: String,
+    /// Whether the junction's logic has the vehicle's link yield to the
+    /// foe's.
+    pub ego_response: bool,
+    /// Whether the foe's link yields to the vehicle's.
+    pub foe_response: bool,
 }
 
 /// A phase of a traffic-light program.
@@ -528,6 +568,19 @@ impl Connection {
         decode_next_tls(&mut a.value(0))
     }
 
+    /// The conflicts at the junctions ahead of `vehicle` within
+    /// `dist_m` (m; 0: SUMO's default, its braking distance plus minGap).
+    pub fn junction_foes(
+        &mut self,
+        vehicle: &str,
+        dist_m: f64,
+    ) -> Result<Vec<JunctionFoe>, TraciError> {
+        let mut p = Writer::default();
+        p.typed_f64(dist_m);
+        let a = self.one(id::GET_VEHICLE, id::VAR_FOES, vehicle, Some(&p))?;
+        decode_junction_foes(&mut a.value(0))
+    }
+
     /// Set the speed of `vehicle` for the next step, m/s (negative: give
     /// control back to SUMO).
     pub fn set_speed(&mut self, vehicle: &str, v_mps: f64) -> Result<(), TraciError> {
@@ -618,6 +671,98 @@ pub fn decode_next_tls(r: &mut Reader<'_>) -> Result<Vec<NextTls>, TraciError> {
                 .map_err(|_| TraciError::Protocol(format!("link index {link}")))?,
             distance_m,
             state,
+        });
+    }
+    Ok(out)
+}
+
+/// The lanes of one link of a traffic light (SUMO's
+/// `trafficlight.getControlledLinks`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlledLink {
+    /// The incoming lane.
+    pub from_lane: String,
+    /// The outgoing lane.
+    pub to_lane: String,
+    /// The internal lane across the junction (empty without one).
+    pub via_lane: String,
+}
+
+/// Decode a `TL_CONTROLLED_LINKS` value: the links of each link index.
+pub fn decode_controlled_links(r: &mut Reader<'_>) -> Result<Vec<Vec<ControlledLink>>, TraciError> {
+    r.compound()?;
+    let n = r.typed_i32()?;
+    let mut out = Vec::with_capacity(usize::try_from(n).unwrap_or(0));
+    for _ in 0..n.max(0) {
+        let m = r.typed_i32()?;
+        let mut links = Vec::with_capacity(usize::try_from(m).unwrap_or(0));
+        for _ in 0..m.max(0) {
+            let lanes = r.typed_string_list()?;
+            let [from_lane, to_lane, via_lane] = <[String; 3]>::try_from(lanes).map_err(|l| {
+                TraciError::Protocol(format!("controlled link of {} lanes, expected 3", l.len()))
+            })?;
+            links.push(ControlledLink {
+                from_lane,
+                to_lane,
+                via_lane,
+            });
+        }
+        out.push(links);
+    }
+    Ok(out)
+}
+
+/// A link leaving a lane (SUMO's `lane.getLinks`): the lane it leads to
+/// and the internal lane it crosses by (empty without one).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LaneLink {
+    /// The lane the link leads to.
+    pub lane: String,
+    /// The internal lane of the link (empty without one).
+    pub via_lane: String,
+    /// SUMO's link state character (`M`, `m`, `G`, …).
+    pub state: String,
+}
+
+/// Decode a `LANE_LINKS` value.
+pub fn decode_lane_links(r: &mut Reader<'_>) -> Result<Vec<LaneLink>, TraciError> {
+    r.compound()?;
+    let n = r.typed_i32()?;
+    let mut out = Vec::with_capacity(usize::try_from(n).unwrap_or(0));
+    for _ in 0..n.max(0) {
+        let lane = r.typed_string()?;
+        let via_lane = r.typed_string()?;
+        let _priority = r.typed_u8()?;
+        let _open = r.typed_u8()?;
+        let _foe = r.typed_u8()?;
+        let state = r.typed_string()?;
+        let _direction = r.typed_string()?;
+        let _length = r.typed_f64()?;
+        out.push(LaneLink {
+            lane,
+            via_lane,
+            state,
+        });
+    }
+    Ok(out)
+}
+
+/// Decode a `VAR_FOES` value.
+pub fn decode_junction_foes(r: &mut Reader<'_>) -> Result<Vec<JunctionFoe>, TraciError> {
+    r.compound()?;
+    let n = r.typed_i32()?;
+    let mut out = Vec::with_capacity(usize::try_from(n).unwrap_or(0));
+    for _ in 0..n.max(0) {
+        out.push(JunctionFoe {
+            foe_id: r.typed_string()?,
+            ego_dist_m: r.typed_f64()?,
+            foe_dist_m: r.typed_f64()?,
+            ego_exit_dist_m: r.typed_f64()?,
+            foe_exit_dist_m: r.typed_f64()?,
+            ego_lane: r.typed_string()?,
+            foe_lane: r.typed_string()?,
+            ego_response: r.typed_u8()? != 0,
+            foe_response: r.typed_u8()? != 0,
         });
     }
     Ok(out)

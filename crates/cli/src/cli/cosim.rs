@@ -197,10 +197,10 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
         r,
         "## Controlled cars (against the same vehicle driven by SUMO, same seed)\n"
     );
-    let _ = writeln!(r, "| id | R_SOC % | replay R_SOC % | replay saving % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
+    let _ = writeln!(r, "| id | R_SOC % | replay R_SOC % | replay saving % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | junction holds | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
     let _ = writeln!(
         r,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     );
     for c in &s.controlled {
         let (replay, saving) = c.replay.as_ref().map_or(("–".into(), "–".into()), |p| {
@@ -211,9 +211,9 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
         });
         let _ = writeln!(
             r,
-            "| {} | {:.1} | {} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.1} |",
+            "| {} | {:.1} | {} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.1} |",
             c.id, c.r_soc_pct, replay, saving, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
-            c.stops, c.baseline_stops, c.collisions, c.red_crossings, c.safety_interventions, c.fallbacks,
+            c.stops, c.baseline_stops, c.collisions, c.red_crossings, c.junction_holds, c.safety_interventions, c.fallbacks,
             c.leader_changes, c.prediction_rmse_m, c.prediction_cost_ms, c.update_mean_ms
         );
     }
@@ -750,9 +750,9 @@ fn print_summary(s: &Summary) {
             )
         });
         println!(
-            "{:<12} R_SOC {:>6.1} %{replay}   {:>6.1} Wh/km (SUMO's driver {:>6.1})   travel {:>6.1} s (SUMO {:>6.1})   collisions {}  red {}  safety {}  fallbacks {}  leader changes {}  lead RMSE {:.2} m",
+            "{:<12} R_SOC {:>6.1} %{replay}   {:>6.1} Wh/km (SUMO's driver {:>6.1})   travel {:>6.1} s (SUMO {:>6.1})   collisions {}  red {}  holds {}  safety {}  fallbacks {}  leader changes {}  lead RMSE {:.2} m",
             c.id, c.r_soc_pct, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
-            c.collisions, c.red_crossings, c.safety_interventions, c.fallbacks, c.leader_changes, c.prediction_rmse_m
+            c.collisions, c.red_crossings, c.junction_holds, c.safety_interventions, c.fallbacks, c.leader_changes, c.prediction_rmse_m
         );
     }
     let f = &s.fleet;
