@@ -686,11 +686,6 @@ fn a_car_arriving_as_its_green_begins_waits_for_a_turner_still_in_the_junction()
         ct.junction_hold_steps
     );
     // the turner was in the junction when the ego's green began
-    let at = |tr: &ecodrive::cosim::run::VehicleTrace, t: f64| {
-        let k = ((t - tr.depart_s) / res.dt_s).round() as usize;
-        tr.samples[k]
-    };
-    let odo_turn_45 = at(turner, 45.0).odo_m;
     let edge_of = |s: ecodrive::cosim::run::Sample| {
         (s.edge != ecodrive::cosim::run::NO_EDGE).then(|| res.edges[s.edge as usize].clone())
     };
@@ -706,7 +701,18 @@ fn a_car_arriving_as_its_green_begins_waits_for_a_turner_still_in_the_junction()
         turner_out > 45.0,
         "the turner left the junction at {turner_out} s"
     );
-    assert!(odo_turn_45 > 0.0);
+    // ... and had entered it before (edges are sampled once a second)
+    let turner_in = turner
+        .samples
+        .iter()
+        .enumerate()
+        .find(|(_, s)| edge_of(**s).is_some_and(|e| e.starts_with(":J1")))
+        .map(|(k, _)| turner.depart_s + k as f64 * res.dt_s)
+        .expect("the turner entered J1");
+    assert!(
+        turner_in < 45.0,
+        "the turner entered the junction at {turner_in} s"
+    );
     // the ego stopped at its line after its green began and entered after
     // the turner had left
     let stopped = ct

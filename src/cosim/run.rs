@@ -48,9 +48,10 @@ use super::traci::{
     Batch, Connection, Logic, NextTls,
 };
 use super::yielding::{
-    clearing_accel, controlled_vtype_xml, leftover_lanes, occupied, speed_mode as yield_speed_mode,
-    sumo_held, update_zone, ControlledType, Occupant, TlsLinks, Zone, CLEAR_MARGIN_S,
-    CONTROLLED_VTYPE, SPEED_MODE_FREE, SPEED_MODE_YIELD, ZONE_AFTER_M, ZONE_BEFORE_M,
+    clearing_accel, controlled_vtype_xml, leftover_lanes, occupied, review_hold,
+    speed_mode as yield_speed_mode, sumo_held, update_zone, ControlledType, Hold, HoldReview,
+    JunctionSeen, Occupant, TlsLinks, Zone, CONTROLLED_VTYPE, SPEED_MODE_FREE, SPEED_MODE_YIELD,
+    ZONE_AFTER_M, ZONE_BEFORE_M,
 };
 use super::CosimError;
 use crate::config::VehicleConfig;
@@ -61,7 +62,9 @@ use crate::mpc::fallback::car_following_input;
 use crate::mpc::prediction::Prediction;
 use crate::mpc::{Mpc, MpcOptions, Plan, PlanSource, UpdateRecord};
 use crate::scenario::sumo::Network;
-use crate::scenario::{LeadSample, Metadata, RouteProfile, Scenario, Signal, SignalState};
+use crate::scenario::{
+    LeadSample, Metadata, RouteProfile, Scenario, Signal, SignalInterval, SignalState,
+};
 use crate::sim::safety_triggered;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -424,9 +427,23 @@ struct Controlled {
     speed_mode: i32,
     /// SUMO held the car in the step that just ended.
     held: bool,
-    /// The junction ahead is occupied ([`occupied`]): the foe and until
-    /// when (s) its link is planned as red.
-    block: Option<(String, f64)>,
+    /// The junction ahead is occupied ([`occupied`]).
+    block: Option<Hold>,
+}
+
+impl Controlled {
+    /// Take a step's review of the car's hold ([`review_hold`]): the hold,
+    /// its counts, and a re-plan when one is due.
+    fn apply_hold(&mut self, r: HoldReview) {
+        if r.started {
+            self.trace.junction_holds += 1;
+        }
+        if r.hold.is_some() {
+            self.trace.junction_hold_steps += 1;
+        }
+        self.force_update |= r.replan;
+        self.block = r.hold;
+    }
 }
 
 /// The leftover lanes of a car's junction ahead as queried in a step's
@@ -1486,6 +1503,10 @@ fn run_loop(
             (foes, pos)
         };
         let mut queried: Vec<bool> = vec![false; cars.len()];
+        let mut checked: Vec<bool> = vec![false; cars.len()];
+        for (q, &ci) in ctl_live.iter().enumerate() {
+            checked[ci] = left_q[q].is_some();
+        }
         for (q, (ci, stop_m, tls, on)) in occupants.iter().enumerate() {
             queried[*ci] = true;
             let leader = cars[*ci]
@@ -1514,40 +1535,24 @@ fn run_loop(
                 });
             }
             let car = &mut cars[*ci];
-            match occupied(*stop_m, car.x.v_mps, c.a_max_mps2, &occ) {
-                Some(o) => {
-                    let until = t + if o.clear_in_s.is_finite() {
-                        o.clear_in_s + CLEAR_MARGIN_S
-                    } else {
-                        HOLD_REVIEW_S
-                    };
-                    let replan = match &car.block {
-                        None => {
-                            car.trace.junction_holds += 1;
-                            true
-                        }
-                        // re-planned when the hold runs out or the
-                        // occupant clears later than planned
-                        Some((_, u)) => t + 0.5 * HOLD_REVIEW_S >= *u || until > *u + 0.5,
-                    };
-                    if replan {
-                        car.block = Some((o.foe_id, until));
-                        car.force_update = true;
-                    }
-                    car.trace.junction_hold_steps += 1;
-                }
-                None if car.block.is_some() => {
-                    car.block = None;
-                    car.force_update = true;
-                }
-                None => {}
-            }
+            let seen = JunctionSeen::Listed {
+                listed: &|v: &str| on.contains_key(v),
+                occupied: occupied(*stop_m, car.x.v_mps, c.a_max_mps2, &occ),
+            };
+            let r = review_hold(car.block.as_ref(), t, seen);
+            car.apply_hold(r);
         }
         for (ci, car) in cars.iter_mut().enumerate() {
-            if !queried[ci] && car.block.is_some() {
-                car.block = None;
-                car.force_update = true;
+            if queried[ci] {
+                continue;
             }
+            let seen = if checked[ci] {
+                JunctionSeen::Nobody
+            } else {
+                JunctionSeen::NotApproaching
+            };
+            let r = review_hold(car.block.as_ref(), t, seen);
+            car.apply_hold(r);
         }
         progress(t);
         if t >= opts.until_s - 1e-9 || (expected <= 0 && live.is_empty() && k_step > 1) {
@@ -1668,7 +1673,7 @@ fn run_loop(
             let Some(o) = car.obs.clone() else { continue };
             let d = car.x.d_m;
             car.sc.signals = signals_of(&o.tls, &tls_now, d, t, horizon_end, 1000.0);
-            if let (Some((_, until)), Some(z)) = (&car.block, car.zone) {
+            if let (Some(Hold { until_s: until, .. }), Some(z)) = (&car.block, car.zone) {
                 if let Some(sig) = car
                     .sc
                     .signals
@@ -1676,6 +1681,22 @@ fn run_loop(
                     .find(|sg| (sg.stop_line_m - z.stop_m).abs() < 1.0)
                 {
                     sig.intervals = red_until(&sig.intervals, t, *until);
+                } else {
+                    // the zone's light has no timeline here (e.g. beyond
+                    // the signals read): the hold is a red of its own
+                    let green = [SignalInterval {
+                        start_s: t,
+                        end_s: horizon_end.max(*until),
+                        state: SignalState::Green,
+                    }];
+                    car.sc.signals.push(Signal {
+                        id: "junction-hold".to_string(),
+                        stop_line_m: z.stop_m,
+                        intervals: red_until(&green, t, *until),
+                    });
+                    car.sc
+                        .signals
+                        .sort_by(|a, b| a.stop_line_m.total_cmp(&b.stop_line_m));
                 }
             }
             let (speed_limit, grade) = road_ahead(ctx, &car.id, d, o.slope_rad)?;
@@ -2181,10 +2202,6 @@ fn red_light_decel(
 /// step's deceleration that equals the emergency deceleration to it).
 const EMERGENCY_TOL_MPS2: f64 = 1e-6;
 
-/// How long a car waits for a foe waiting inside the junction before its
-/// hold is reviewed (it is, every step, and re-planned when it runs out), s.
-const HOLD_REVIEW_S: f64 = 2.0;
-
 /// How far ahead the road is read, m (beyond a 15 s horizon at the
 /// corridor speeds, with room for the speed-limit envelope).
 const ROAD_AHEAD_M: f64 = 600.0;
@@ -2435,7 +2452,6 @@ fn oracle_lookahead(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::SignalInterval;
 
     fn light(stop_line_m: f64, red_until_s: f64) -> Signal {
         Signal {

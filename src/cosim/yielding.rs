@@ -352,9 +352,10 @@ pub struct Occupant<'a> {
 pub struct Occupied {
     /// The vehicle still in the junction (the one clearing last).
     pub foe_id: String,
-    /// When it is expected to have cleared the conflict, s from now
-    /// (infinite: it is waiting inside the junction, or its conflict is
-    /// unknown, and it may move off at any moment).
+    /// When it is expected to have cleared the conflict (without a
+    /// conflict from SUMO: the junction), s from now; infinite when it is
+    /// waiting inside the junction (at most [`WAITING_MPS`]) and may move
+    /// off at any moment.
     pub clear_in_s: f64,
 }
 
@@ -416,6 +417,123 @@ pub fn occupied(
         }
     }
     out
+}
+
+/// How much earlier or later a hold's expected end must move for the car
+/// to re-plan before its next update, s; also how long a hold on a foe
+/// that was waiting stands once nobody is listed in the junction.
+pub const HOLD_REVIEW_S: f64 = 2.0;
+
+/// How long ahead the link of a car held by a waiting foe is planned as
+/// red, s: beyond the MPC's horizon, so that the car plans to stop at its
+/// line (the hold itself is reviewed every step).
+pub const HOLD_WAITING_RED_S: f64 = 60.0;
+
+/// A controlled car held before its stop line by a vehicle left in the
+/// junction ([`occupied`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hold {
+    /// The vehicle clearing last.
+    pub foe: String,
+    /// Until when the car's link is planned as red, s (simulation time).
+    pub until_s: f64,
+    /// Until when the hold stands once nobody is listed on the leftover
+    /// lanes any more, s: the foe's expected clearing (a vehicle drops off
+    /// a lane's list once its front is on the next lane, its rear perhaps
+    /// still in the conflict), or a review for a foe that was waiting.
+    pub unlisted_until_s: f64,
+}
+
+/// What a step shows of the junction ahead of a controlled car.
+pub enum JunctionSeen<'a> {
+    /// The car is not before the stop line of a yield zone.
+    NotApproaching,
+    /// Nobody is on its leftover lanes.
+    Nobody,
+    /// Vehicles are on its leftover lanes: `listed` says whether a vehicle
+    /// is among them, `occupied` what [`occupied`] makes of them.
+    Listed {
+        /// Whether a vehicle (by id) is on the leftover lanes.
+        listed: &'a dyn Fn(&str) -> bool,
+        /// The junction occupied, or not.
+        occupied: Option<Occupied>,
+    },
+}
+
+/// A hold after one step's review ([`review_hold`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HoldReview {
+    /// The hold now.
+    pub hold: Option<Hold>,
+    /// A hold began this step.
+    pub started: bool,
+    /// The car re-plans now (a hold began, ended, or its end moved by
+    /// more than [`HOLD_REVIEW_S`] earlier or 0.5 s later).
+    pub replan: bool,
+}
+
+/// The hold of a controlled car after the step at `t_s` (s) showed it
+/// `seen`, with `hold` its hold before. A hold on a moving foe lasts until
+/// its expected clearing plus [`CLEAR_MARGIN_S`]; on a waiting foe the link
+/// is planned red for [`HOLD_WAITING_RED_S`]. A hold ends when the foe is
+/// still listed but no longer occupies the car's path, when the car is no
+/// longer approaching, or when nobody has been listed past the hold's
+/// [`Hold::unlisted_until_s`].
+pub fn review_hold(hold: Option<&Hold>, t_s: f64, seen: JunctionSeen<'_>) -> HoldReview {
+    let release = |had: bool| HoldReview {
+        hold: None,
+        started: false,
+        replan: had,
+    };
+    let keep = |h: &Hold| HoldReview {
+        hold: Some(h.clone()),
+        started: false,
+        replan: false,
+    };
+    match (seen, hold) {
+        (JunctionSeen::NotApproaching, h) => release(h.is_some()),
+        (JunctionSeen::Nobody, Some(h)) if t_s < h.unlisted_until_s => keep(h),
+        (JunctionSeen::Nobody, h) => release(h.is_some()),
+        (
+            JunctionSeen::Listed {
+                occupied: Some(o), ..
+            },
+            h,
+        ) => {
+            let (until_s, unlisted_until_s) = if o.clear_in_s.is_finite() {
+                let u = t_s + o.clear_in_s + CLEAR_MARGIN_S;
+                (u, u)
+            } else {
+                (t_s + HOLD_WAITING_RED_S, t_s + HOLD_REVIEW_S)
+            };
+            let replan =
+                h.is_none_or(|h| until_s > h.until_s + 0.5 || until_s < h.until_s - HOLD_REVIEW_S);
+            HoldReview {
+                hold: Some(Hold {
+                    foe: o.foe_id,
+                    until_s,
+                    unlisted_until_s,
+                }),
+                started: h.is_none(),
+                replan,
+            }
+        }
+        (
+            JunctionSeen::Listed {
+                listed,
+                occupied: None,
+            },
+            Some(h),
+        ) => {
+            if listed(&h.foe) || t_s >= h.unlisted_until_s {
+                release(true)
+            } else {
+                // the foe left the lanes, its rear perhaps not the conflict
+                keep(h)
+            }
+        }
+        (JunctionSeen::Listed { occupied: None, .. }, None) => release(false),
+    }
 }
 
 /// The earliest time a car at `v_mps` (m/s) accelerating at `a_mps2`
@@ -487,6 +605,12 @@ mod tests {
             leftover_lanes(11, &links, &foes, state),
             vec![":J6_9_0", ":J6_16_0"]
         );
+        // the right turn from the car's own lane red as well: still not a
+        // leftover (a vehicle there is behind the car or beside it)
+        assert_eq!(
+            leftover_lanes(11, &links, &foes, "rrrGGGrrrrrGGr"),
+            vec![":J6_9_0", ":J6_16_0"]
+        );
         // the turner's phase green as well (a permissive conflict): SUMO's
         // right of way, not a leftover
         let both = "rrrGGGrrrgGGGr";
@@ -528,7 +652,7 @@ mod tests {
         assert_eq!(
             occupied(55.0, 10.0, 2.5, &[moving]),
             None,
-            "clears in 1.35 s, the car needs 4.6 s"
+            "clears in 1.35 s, the car needs 4.0 s"
         );
         let near = conflict("x6_sw.2", 8.0, 6.0);
         let o = occupied(
@@ -567,7 +691,81 @@ mod tests {
             occupied(2.0, 10.0, 2.5, &[leaving]).is_some(),
             "1.25 s to leave, 0.2 s away"
         );
-        assert_eq!(occupied(60.0, 10.0, 2.5, &[leaving]), None, "4.9 s away");
+        assert_eq!(occupied(60.0, 10.0, 2.5, &[leaving]), None, "4.0 s away");
+    }
+
+    #[test]
+    fn a_hold_lasts_while_its_foe_blocks_and_until_its_rear_can_have_cleared() {
+        let waiting = || Occupied {
+            foe_id: "turner".into(),
+            clear_in_s: f64::INFINITY,
+        };
+        let listed_turner = |v: &str| v == "turner";
+        let nobody_else = |_: &str| false;
+        let seen = |o: Option<Occupied>| JunctionSeen::Listed {
+            listed: &listed_turner,
+            occupied: o,
+        };
+        // a waiting foe: the hold begins, the link red beyond the horizon
+        let r = review_hold(None, 10.0, seen(Some(waiting())));
+        assert!(r.started && r.replan);
+        let h = r.hold.clone().expect("held");
+        assert_eq!(h.until_s, 10.0 + HOLD_WAITING_RED_S);
+        assert_eq!(h.unlisted_until_s, 10.0 + HOLD_REVIEW_S);
+        // still waiting a step later: kept, no re-plan before the update
+        let r = review_hold(Some(&h), 10.1, seen(Some(waiting())));
+        assert!(!r.started && !r.replan);
+        let h = r.hold.unwrap();
+        // it moves off, clearing in 3 s: much earlier, re-planned
+        let moving = Occupied {
+            clear_in_s: 3.0,
+            ..waiting()
+        };
+        let r = review_hold(Some(&h), 10.2, seen(Some(moving.clone())));
+        assert!(r.replan && !r.started);
+        let h = r.hold.unwrap();
+        assert!((h.until_s - (10.2 + 3.0 + CLEAR_MARGIN_S)).abs() < 1e-12);
+        assert_eq!(h.unlisted_until_s, h.until_s);
+        // its front on the next lane: nobody listed, the hold stands
+        // until the clearing it was expected at, then ends
+        let r = review_hold(Some(&h), 11.0, JunctionSeen::Nobody);
+        assert_eq!(r.hold.as_ref(), Some(&h));
+        assert!(!r.replan);
+        let r = review_hold(Some(&h), h.unlisted_until_s, JunctionSeen::Nobody);
+        assert_eq!(r.hold, None);
+        assert!(r.replan);
+        // listed and clear of the car's path: released at once
+        let r = review_hold(Some(&h), 11.0, seen(None));
+        assert_eq!(r.hold, None);
+        assert!(r.replan);
+        // gone from the lanes while another, harmless, vehicle is listed:
+        // still held until its expected clearing
+        let other = JunctionSeen::Listed {
+            listed: &nobody_else,
+            occupied: None,
+        };
+        assert_eq!(review_hold(Some(&h), 11.0, other).hold.as_ref(), Some(&h));
+        // the car past its line (or out of its zone): released
+        let r = review_hold(Some(&h), 11.0, JunctionSeen::NotApproaching);
+        assert!(r.hold.is_none() && r.replan);
+        // no hold, nothing in the way: nothing to do
+        let r = review_hold(None, 11.0, JunctionSeen::Nobody);
+        assert!(r.hold.is_none() && !r.replan && !r.started);
+        // a foe that was waiting and vanished (removed): reviewed after 2 s
+        let w = review_hold(None, 20.0, seen(Some(waiting()))).hold.unwrap();
+        assert!(review_hold(Some(&w), 21.9, JunctionSeen::Nobody)
+            .hold
+            .is_some());
+        assert!(review_hold(Some(&w), 22.0, JunctionSeen::Nobody)
+            .hold
+            .is_none());
+        // clearing later by more than 0.5 s: re-planned
+        let later = Occupied {
+            clear_in_s: 4.0,
+            ..waiting()
+        };
+        let r = review_hold(Some(&h), 10.3, seen(Some(later)));
+        assert!(r.replan);
     }
 
     #[test]

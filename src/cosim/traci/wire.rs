@@ -154,7 +154,18 @@ impl<'a> Reader<'a> {
     /// A count (non-negative 32-bit integer).
     pub fn count(&mut self) -> Result<usize, TraciError> {
         let n = self.i32()?;
-        usize::try_from(n).map_err(|_| TraciError::Protocol(format!("negative count {n}")))
+        let n =
+            usize::try_from(n).map_err(|_| TraciError::Protocol(format!("negative count {n}")))?;
+        // every counted item (a byte, a string, a compound member) takes at
+        // least one byte: a larger count is a corrupt reply, refused before
+        // anything is allocated for it
+        if n > self.remaining() {
+            return Err(TraciError::Protocol(format!(
+                "count {n} exceeds the {} bytes left in the reply",
+                self.remaining()
+            )));
+        }
+        Ok(n)
     }
     /// String.
     pub fn string(&mut self) -> Result<String, TraciError> {
@@ -214,7 +225,9 @@ impl<'a> Reader<'a> {
     pub fn command_length(&mut self) -> Result<usize, TraciError> {
         let b = self.u8()? as usize;
         if b == 0 {
-            let n = self.count()?;
+            let n = self.i32()?;
+            let n = usize::try_from(n)
+                .map_err(|_| TraciError::Protocol(format!("negative command length {n}")))?;
             n.checked_sub(5)
                 .ok_or_else(|| TraciError::Protocol(format!("command length {n} < 5")))
         } else {
@@ -251,5 +264,21 @@ mod tests {
         assert_eq!(r.typed_f64().unwrap(), 2.5);
         assert_eq!(r.typed_string().unwrap(), "ä-b");
         assert!(r.typed_i32().is_err(), "reading past the end is an error");
+    }
+
+    #[test]
+    fn a_count_beyond_the_reply_is_refused_before_allocating() {
+        // a string list claiming i32::MAX items, then 4 bytes
+        let mut buf = i32::MAX.to_be_bytes().to_vec();
+        buf.extend_from_slice(&[0, 0, 0, 0]);
+        let err = Reader::new(&buf).string_list().unwrap_err();
+        assert!(err.to_string().contains("exceeds"), "{err}");
+        // the same count of what is there is read
+        let mut buf = 1i32.to_be_bytes().to_vec();
+        buf.extend_from_slice(&0i32.to_be_bytes());
+        assert_eq!(
+            Reader::new(&buf).string_list().unwrap(),
+            vec![String::new()]
+        );
     }
 }
