@@ -427,6 +427,8 @@ struct Controlled {
     speed_mode: i32,
     /// SUMO held the car in the step that just ended.
     held: bool,
+    /// When SUMO last held the car, s (simulation time; −∞: never).
+    held_at_s: f64,
     /// The junction ahead is occupied ([`occupied`]).
     block: Option<Hold>,
 }
@@ -1240,6 +1242,7 @@ fn run_loop(
                         zone: None,
                         speed_mode: SPEED_MODE_FREE,
                         held: false,
+                        held_at_s: f64::NEG_INFINITY,
                         block: None,
                     });
                 }
@@ -1427,6 +1430,7 @@ fn run_loop(
             let sync = match car.set_speed {
                 Some((set, x_prev, grade)) if sumo_held(set, s.v_mps) => {
                     car.held = true;
+                    car.held_at_s = t;
                     car.trace.sumo_yield_steps += 1;
                     let err = (odo - (x_prev.d_m + s.v_mps * dt)).abs();
                     if s.v_mps < car.x.v_mps {
@@ -1655,7 +1659,11 @@ fn run_loop(
                 let (Some(plan), Some(lo)) = (lead.plan.as_ref(), lead.obs.as_ref()) else {
                     continue;
                 };
-                if lead.in_safety || lead.held {
+                // a lead SUMO held since its plan was made does not drive
+                // that plan (a car held in a junction re-plans to go every
+                // update, and stands)
+                let held_since_plan = lead.held_at_s >= t - ui - 1e-9;
+                if lead.in_safety || lead.held || held_since_plan {
                     continue;
                 }
                 let rear = car.x.d_m + dist + car.min_gap_m;
@@ -1930,6 +1938,14 @@ fn run_loop(
                 (source, u)
             };
             if source == PlanSource::CarFollowing {
+                // a fixed-time light's switch to green is exact; any other
+                // (actuated, a junction hold) only predicted
+                let exact = |sig: &Signal| {
+                    sig.id
+                        .rsplit_once(':')
+                        .and_then(|(tls, _)| tls_now.get(tls))
+                        .is_some_and(|tn| is_fixed_time(&tn.logic))
+                };
                 if let Some(a) = red_light_decel(
                     &car.sc.signals,
                     t,
@@ -1937,6 +1953,7 @@ fn run_loop(
                     car.x.v_mps,
                     -c.a_min_mps2,
                     opts.emergency_decel_mps2,
+                    &exact,
                 ) {
                     let f = plant.vehicle.params.mass_kg * a
                         - plant.vehicle.road_load_n(car.x.v_mps, o.slope_rad);
@@ -2172,7 +2189,9 @@ fn plan_crosses_not_green(
 
 /// Braking of the car-following law for a red light it would otherwise
 /// run: when the nearest stop line ahead will be red when the car gets
-/// there at its speed, and the car can no longer stop before it at the
+/// there at its speed, or is red now and its switch to green is not
+/// `exact` (an actuated light's is a prediction: the car waits for the
+/// green itself), and the car can no longer stop before it at the
 /// controller's deceleration bound (the law then ignores the light), but
 /// can at `emergency_decel_mps2` (positive), the deceleration that stops
 /// it 0.5 m before the line, m/s² (positive). `None`: no such light.
@@ -2183,6 +2202,7 @@ fn red_light_decel(
     v_mps: f64,
     decel_mps2: f64,
     emergency_decel_mps2: f64,
+    exact: &dyn Fn(&Signal) -> bool,
 ) -> Option<f64> {
     let sig = signals
         .iter()
@@ -2194,8 +2214,9 @@ fn red_light_decel(
     }
     let need = v_mps * v_mps / (2.0 * room);
     let arrival = t_s + (sig.stop_line_m - d_m) / v_mps;
-    (sig.state_at(arrival) == SignalState::Red && need > decel_mps2 && need <= emergency_decel_mps2)
-        .then_some(need)
+    let red = sig.state_at(arrival) == SignalState::Red
+        || (sig.state_at(t_s) == SignalState::Red && !exact(sig));
+    (red && need > decel_mps2 && need <= emergency_decel_mps2).then_some(need)
 }
 
 /// Tolerance of the emergency-braking threshold, m/s² (SUMO rounds a
@@ -2514,13 +2535,26 @@ mod tests {
     /// but 6 m/s² does.
     #[test]
     fn red_light_braking_stops_before_the_line_when_the_law_would_not() {
+        let fixed = |_: &Signal| true;
         let f = |line: f64, red_until: f64, v: f64| {
-            red_light_decel(&[light(line, red_until)], 72.0, 0.0, v, 3.0, 6.0)
+            red_light_decel(&[light(line, red_until)], 72.0, 0.0, v, 3.0, 6.0, &fixed)
         };
         let a = f(26.0, 74.0, 13.8).expect("brakes");
         assert!((a - 13.8 * 13.8 / (2.0 * 25.5)).abs() < 1e-9, "{a}");
         assert_eq!(f(26.0, 73.0, 13.8), None, "green when it gets there");
         assert_eq!(f(60.0, 80.0, 13.8), None, "the law itself stops for it");
         assert_eq!(f(12.0, 80.0, 13.8), None, "6 m/s² cannot stop it");
+        // an actuated light's predicted green: the car waits for it (the
+        // grid's case: red now, green predicted 0.03 s before the car's
+        // arrival, and the green came later)
+        let actuated = |_: &Signal| false;
+        let a = red_light_decel(&[light(26.0, 73.0)], 72.0, 0.0, 13.8, 3.0, 6.0, &actuated)
+            .expect("brakes for the red it sees");
+        assert!((a - 13.8 * 13.8 / (2.0 * 25.5)).abs() < 1e-9, "{a}");
+        // once it is green, it goes
+        assert_eq!(
+            red_light_decel(&[light(26.0, 73.0)], 73.0, 0.0, 13.8, 3.0, 6.0, &actuated),
+            None
+        );
     }
 }
