@@ -651,9 +651,9 @@ pub fn decode_leader(r: &mut Reader<'_>) -> Result<Option<(String, f64)>, TraciE
 /// Decode a `VAR_NEXT_TLS` value.
 pub fn decode_next_tls(r: &mut Reader<'_>) -> Result<Vec<NextTls>, TraciError> {
     r.compound()?;
-    let n = r.typed_i32()?;
-    let mut out = Vec::new();
-    for _ in 0..n.max(0) {
+    let n = r.typed_count()?;
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
         let tls_id = r.typed_string()?;
         let link = r.typed_i32()?;
         let distance_m = r.typed_f64()?;
@@ -691,12 +691,12 @@ pub struct ControlledLink {
 /// Decode a `TL_CONTROLLED_LINKS` value: the links of each link index.
 pub fn decode_controlled_links(r: &mut Reader<'_>) -> Result<Vec<Vec<ControlledLink>>, TraciError> {
     r.compound()?;
-    let n = r.typed_i32()?;
-    let mut out = Vec::with_capacity(usize::try_from(n).unwrap_or(0));
-    for _ in 0..n.max(0) {
-        let m = r.typed_i32()?;
-        let mut links = Vec::with_capacity(usize::try_from(m).unwrap_or(0));
-        for _ in 0..m.max(0) {
+    let n = r.typed_count()?;
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
+        let m = r.typed_count()?;
+        let mut links = Vec::with_capacity(m);
+        for _ in 0..m {
             let lanes = r.typed_string_list()?;
             let [from_lane, to_lane, via_lane] = <[String; 3]>::try_from(lanes).map_err(|l| {
                 TraciError::Protocol(format!("controlled link of {} lanes, expected 3", l.len()))
@@ -727,9 +727,9 @@ pub struct LaneLink {
 /// Decode a `LANE_LINKS` value.
 pub fn decode_lane_links(r: &mut Reader<'_>) -> Result<Vec<LaneLink>, TraciError> {
     r.compound()?;
-    let n = r.typed_i32()?;
-    let mut out = Vec::with_capacity(usize::try_from(n).unwrap_or(0));
-    for _ in 0..n.max(0) {
+    let n = r.typed_count()?;
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
         let lane = r.typed_string()?;
         let via_lane = r.typed_string()?;
         let _priority = r.typed_u8()?;
@@ -750,9 +750,9 @@ pub fn decode_lane_links(r: &mut Reader<'_>) -> Result<Vec<LaneLink>, TraciError
 /// Decode a `VAR_FOES` value.
 pub fn decode_junction_foes(r: &mut Reader<'_>) -> Result<Vec<JunctionFoe>, TraciError> {
     r.compound()?;
-    let n = r.typed_i32()?;
-    let mut out = Vec::with_capacity(usize::try_from(n).unwrap_or(0));
-    for _ in 0..n.max(0) {
+    let n = r.typed_count()?;
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
         out.push(JunctionFoe {
             foe_id: r.typed_string()?,
             ego_dist_m: r.typed_f64()?,

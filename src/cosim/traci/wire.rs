@@ -215,6 +215,12 @@ impl<'a> Reader<'a> {
         self.expect_tag(tag::STRINGLIST)?;
         self.string_list()
     }
+    /// A typed-integer count (a list length inside a compound), checked
+    /// as [`Reader::count`].
+    pub fn typed_count(&mut self) -> Result<usize, TraciError> {
+        self.expect_tag(tag::INTEGER)?;
+        self.count()
+    }
     /// A compound header: its item count.
     pub fn compound(&mut self) -> Result<usize, TraciError> {
         self.expect_tag(tag::COMPOUND)?;
@@ -280,5 +286,12 @@ mod tests {
             Reader::new(&buf).string_list().unwrap(),
             vec![String::new()]
         );
+        // a typed count (a list inside a compound) is checked the same way
+        let mut w = Writer::default();
+        w.typed_i32(i32::MAX);
+        assert!(Reader::new(&w.buf).typed_count().is_err());
+        w.typed_i32(-1);
+        let mut r = Reader::new(&w.buf[5..]);
+        assert!(r.typed_count().is_err(), "negative");
     }
 }
