@@ -1659,11 +1659,11 @@ fn run_loop(
                 let (Some(plan), Some(lo)) = (lead.plan.as_ref(), lead.obs.as_ref()) else {
                     continue;
                 };
-                // a lead SUMO held since its plan was made does not drive
-                // that plan (a car held in a junction re-plans to go every
-                // update, and stands)
+                // a lead SUMO held since its plan was made (this step
+                // included) does not drive that plan (a car held in a
+                // junction re-plans to go every update, and stands)
                 let held_since_plan = lead.held_at_s >= t - ui - 1e-9;
-                if lead.in_safety || lead.held || held_since_plan {
+                if lead.in_safety || held_since_plan {
                     continue;
                 }
                 let rear = car.x.d_m + dist + car.min_gap_m;
