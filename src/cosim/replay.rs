@@ -45,7 +45,11 @@ pub struct ReplayRecording {
 impl ReplayRecording {
     /// A recording of `vehicles` into `dir` (`replay-fcd.xml`,
     /// `replay-tls.xml`, `replay-tls.add.xml`).
+    /// A relative `dir` is made absolute: SUMO resolves a relative `dest`
+    /// in an additional file against that file's folder, not the working
+    /// directory.
     pub fn new(dir: &Path, vehicles: &[String]) -> Self {
+        let dir = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
         Self {
             vehicles: vehicles.to_vec(),
             fcd: dir.join("replay-fcd.xml"),
