@@ -756,3 +756,45 @@ fn sumos_left_turners_yield_to_a_controlled_through_car() {
     assert!(ct.yield_zone_steps > 0, "SUMO's right of way near J1");
     assert_eq!(ct.junction_clear_steps, 0, "a `G` link is not cleared");
 }
+
+/// Two controlled cars side by side on W_J1, each needing the other's
+/// lane at J1 (docs/COSIM.md, "Lane changes"): `a` in the left lane turns
+/// right, `b` in the right lane turns left, both on the same plan. SUMO's
+/// lane-change model wants both changes and finds each blocked by the
+/// other; SUMO's drivers would resolve it by their speeds, the controlled
+/// cars do by making room (`b`, behind, drops back). Without the room both
+/// reach the end of their lanes side by side and stand there for good.
+#[test]
+fn two_controlled_cars_that_need_each_others_lanes_swap_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("swap.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["a".into(), "b".into()];
+    o.until_s = 120.0;
+    let res = run(&c.car, &o, &|_| {}).expect("co-simulation runs");
+    for id in ["a", "b"] {
+        let v = &res.vehicles[id];
+        assert!(v.arrive_s.is_some(), "{id} arrived");
+        assert_eq!(v.collisions, 0, "{id}");
+        assert_eq!(res.controlled[id].red_crossings, 0, "{id}");
+    }
+    assert!(
+        res.controlled["b"].lane_change_room_steps > 0,
+        "b, behind, made room"
+    );
+    assert_eq!(res.collisions, 0);
+
+    let dir2 = tempfile::tempdir().unwrap();
+    let mut o2 = options("swap.rou.xml", dir2.path()).unwrap();
+    o2.ego = o.ego.clone();
+    o2.until_s = o.until_s;
+    o2.lane_change_room = false;
+    let res2 = run(&c.car, &o2, &|_| {}).expect("co-simulation runs");
+    assert!(
+        res2.vehicles["a"].arrive_s.is_none() && res2.vehicles["b"].arrive_s.is_none(),
+        "without the room the two block each other"
+    );
+    assert_eq!(res2.controlled["b"].lane_change_room_steps, 0);
+}

@@ -427,3 +427,61 @@ fn a_configuration_without_a_network_is_named_before_sumo_starts() {
         "no SUMO was started"
     );
 }
+
+/// SUMO's lane-change state and neighbour queries, as `cosim::lanes` reads
+/// them: two cars side by side on W_J1 that need each other's lanes at J1
+/// (`swap.rou.xml`), both held at 13 m/s by TraCI as the co-simulation
+/// holds controlled cars to their plans. Once `a` (left lane) wants its
+/// strategic change to the right, SUMO reports it blocked by `b`, the
+/// follower on the right lane, and lists `b` as the blocker, overlapping
+/// (`b`'s front 5 m behind `a`'s, less its minimum gap of 2.5 m).
+#[test]
+fn lane_change_state_and_neighbors_against_real_sumo() {
+    use ecodrive::cosim::lanes::{blocked_strategic, lca};
+    use ecodrive::cosim::traci::{decode_lane_change_state, decode_neighbors, wire::Writer};
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut s) = start("swap.rou.xml", 7, dir.path()) else {
+        return;
+    };
+    let c = &mut s.conn;
+    c.step(2.1).unwrap();
+    let mut v13 = Writer::default();
+    v13.typed_f64(13.0);
+    let mut b = Batch::new();
+    b.set(id::SET_VEHICLE, id::VAR_SPEED, "a", &v13);
+    b.set(id::SET_VEHICLE, id::VAR_SPEED, "b", &v13);
+    c.run(&b).unwrap();
+    let mut t = 2.2;
+    let mut seen = None;
+    while t < 30.0 && seen.is_none() {
+        c.step(t).unwrap();
+        t += 0.1;
+        let mut right = Writer::default();
+        right.typed_i32(-1);
+        let mut b = Batch::new();
+        b.get(id::GET_VEHICLE, id::CMD_CHANGELANE, "a", Some(&right));
+        let a = c.run(&b).unwrap();
+        let (model, traci) = decode_lane_change_state(&mut a.value(0)).unwrap();
+        // no TraCI request: both states alike
+        assert_eq!(model, traci);
+        if model & lca::STRATEGIC != 0 {
+            assert!(
+                model & lca::RIGHT != 0,
+                "a's strategic wish is to the right: {model:#x}"
+            );
+            seen = Some(blocked_strategic(false, model).expect("blocked by b beside it"));
+        }
+    }
+    let bc = seen.expect("a wants its strategic change before J1");
+    assert!(bc.by_follower && !bc.left, "{bc:?}");
+    let mut m = Writer::default();
+    m.typed_u8(bc.neighbor_mode(false));
+    let mut b = Batch::new();
+    b.get(id::GET_VEHICLE, id::VAR_NEIGHBORS, "a", Some(&m));
+    let a = c.run(&b).unwrap();
+    let nb = decode_neighbors(&mut a.value(0)).unwrap();
+    assert_eq!(nb.len(), 1, "{nb:?}");
+    assert_eq!(nb[0].0, "b");
+    assert!((nb[0].1 + 2.5).abs() < 0.1, "{nb:?}");
+    s.shutdown().unwrap();
+}

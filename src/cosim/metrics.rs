@@ -309,6 +309,9 @@ pub struct ControlledSummary {
     pub junction_holds: usize,
     /// Steps of those waits.
     pub junction_hold_steps: usize,
+    /// Steps in which the car dropped back for a blocked strategic lane
+    /// change (its own, or one it blocked).
+    pub lane_change_room_steps: usize,
     /// The replay of the car's baseline trip, the reference's protocol
     /// ([`super::replay`]; None: not recorded or not importable).
     pub replay: Option<super::replay::ReplaySummary>,
@@ -575,6 +578,7 @@ pub fn summarize(
             yield_zone_steps: ct.yield_zone_steps,
             junction_clear_steps: ct.junction_clear_steps,
             junction_holds: ct.junction_holds,
+            lane_change_room_steps: ct.lane_change_room_steps,
             junction_hold_steps: ct.junction_hold_steps,
             replay: None,
         });

@@ -15,9 +15,12 @@
 //! - [`state`] — repair of SUMO's saved state before the oracle loads it;
 //! - [`metrics`] — per-vehicle and fleet metrics against the baseline run;
 //! - [`plots`] — the time–space diagram and energy against penetration;
+//! - [`lanes`] — room for the lane changes a route needs (controlled cars
+//!   drop back where SUMO's lane-change model is blocked);
 //! - [`yielding`] — right of way for controlled cars (SUMO's speed mode in
 //!   yield zones, when SUMO held a car).
 
+pub mod lanes;
 pub mod metrics;
 pub mod pair;
 #[cfg(feature = "figures")]

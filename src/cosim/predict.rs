@@ -254,6 +254,30 @@ pub fn nearer_of(lead: &Prediction, virtual_lead: &Prediction) -> Prediction {
     p
 }
 
+/// A lead's prediction that stops where its rear is `rear_limit_m` (m, in
+/// the follower's frame): from the first step that would pass it, the lead
+/// stands there. A controlled lead whose plan crosses a stop line that is
+/// not green now and whose switch to green is only predicted (an actuated
+/// light) may be stopped there by SUMO at any moment; the car behind plans
+/// as if it stops.
+/// A limit behind the lead's present rear holds it where it is.
+pub fn stopped_at(pred: &mut Prediction, rear_limit_m: f64) {
+    let Some(&r0) = pred.rear_m.first() else {
+        return;
+    };
+    let limit = rear_limit_m.max(r0);
+    let Some(k0) = pred.rear_m.iter().position(|&r| r > limit) else {
+        return;
+    };
+    for k in k0..pred.rear_m.len() {
+        pred.rear_m[k] = limit;
+        pred.v_mps[k] = 0.0;
+        if let Some(a) = pred.a_mps2.get_mut(k) {
+            *a = 0.0;
+        }
+    }
+}
+
 /// Root-mean-square difference of two position series over their common
 /// length, m (NaN when empty).
 pub fn rmse(a: &[f64], b: &[f64]) -> f64 {
@@ -273,6 +297,26 @@ pub fn rmse(a: &[f64], b: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_lead_stopped_at_its_line_stands_there_from_the_first_step_past_it() {
+        let mut p = Prediction {
+            rear_m: vec![10.0, 12.0, 14.0, 16.0, 18.0],
+            v_mps: vec![2.0; 5],
+            a_mps2: vec![0.0; 5],
+        };
+        let untouched = p.clone();
+        stopped_at(&mut p, 20.0);
+        assert_eq!(p, untouched, "never past the line: unchanged");
+        stopped_at(&mut p, 15.0);
+        assert_eq!(p.rear_m, vec![10.0, 12.0, 14.0, 15.0, 15.0]);
+        assert_eq!(p.v_mps, vec![2.0, 2.0, 2.0, 0.0, 0.0]);
+        // a limit behind its rear: it stands where it is
+        let mut q = untouched.clone();
+        stopped_at(&mut q, 5.0);
+        assert_eq!(q.rear_m, vec![10.0; 5]);
+        assert_eq!(q.v_mps[1..], [0.0; 4]);
+    }
     use crate::scenario::SignalInterval;
 
     fn lead(v: f64, a: f64) -> LeadNow {

@@ -36,6 +36,7 @@
 //! With `control = false` the same vehicles are selected but stay on
 //! SUMO's model: the baseline run.
 
+use super::lanes::{blocked_strategic, room_accel, BlockedChange};
 use super::predict::{self, LeadNow, PredictorKind};
 use super::replay::ReplayRecording;
 use super::signals::{
@@ -44,8 +45,8 @@ use super::signals::{
 };
 use super::sumo::{traci_err, LaunchOptions, Sumo, SumoInputs};
 use super::traci::{
-    decode_controlled_links, decode_junction_foes, decode_lane_links, id, wire::Writer, Answers,
-    Batch, Connection, Logic, NextTls,
+    decode_controlled_links, decode_junction_foes, decode_lane_change_state, decode_lane_links,
+    decode_neighbors, id, wire::Writer, Answers, Batch, Connection, Logic, NextTls,
 };
 use super::yielding::{
     clearing_accel, controlled_vtype_xml, leftover_lanes, occupied, review_hold,
@@ -113,6 +114,10 @@ pub struct CosimOptions {
     /// ([`super::yielding`]); false: speed mode 0 throughout (no car is
     /// held for a foe; for comparison only).
     pub right_of_way: bool,
+    /// Controlled cars make room for strategic lane changes that SUMO's
+    /// lane-change model cannot make ([`super::lanes`]); false: they do
+    /// not (for comparison only).
+    pub lane_change_room: bool,
     /// A controlled car whose vehicle ahead is also controlled predicts it
     /// by that car's current plan (V2V: connected automated cars share
     /// their planned trajectories), instead of by [`Self::predictor`];
@@ -153,6 +158,7 @@ impl CosimOptions {
             leader_look_ahead_m: 250.0,
             fail_updates_from_s: None,
             right_of_way: true,
+            lane_change_room: true,
             shared_plans: true,
             replay: None,
         }
@@ -322,6 +328,9 @@ pub struct ControlledTrace {
     pub junction_hold_steps: usize,
     /// Steps in which SUMO did not have the car on the network (teleport).
     pub missing_steps: usize,
+    /// Steps in which the car dropped back for a strategic lane change
+    /// that was blocked (its own, or one it blocked: [`lanes`]).
+    pub lane_change_room_steps: usize,
 }
 
 /// What a run produced.
@@ -431,6 +440,11 @@ struct Controlled {
     held_at_s: f64,
     /// The junction ahead is occupied ([`occupied`]).
     block: Option<Hold>,
+    /// This step's cap on the acceleration for a lane change that needs
+    /// room ([`lanes::room_accel`]), m/s².
+    room_mps2: Option<f64>,
+    /// When the car last made room for a lane change, s (−∞: never).
+    room_at_s: f64,
 }
 
 impl Controlled {
@@ -1046,6 +1060,8 @@ fn run_loop(
     let mut tls_log: HashMap<String, Vec<(f64, String)>> = HashMap::new();
     let mut tls_state_prev: HashMap<String, String> = HashMap::new();
     let mut seen_tls: BTreeSet<String> = BTreeSet::new();
+    // vehicles whose strategic lane change is blocked (lanes), by id
+    let mut lc_blocked: BTreeMap<String, BlockedChange> = BTreeMap::new();
     let ego_set: HashSet<&str> = opts.ego.iter().map(|s| s.as_str()).collect();
     let mut egos_seen: HashSet<String> = HashSet::new();
     let ui = c.update_interval_s;
@@ -1235,6 +1251,7 @@ fn run_loop(
                             junction_holds: 0,
                             junction_hold_steps: 0,
                             missing_steps: 0,
+                            lane_change_room_steps: 0,
                         },
                         obs: None,
                         pred: None,
@@ -1244,6 +1261,8 @@ fn run_loop(
                         held: false,
                         held_at_s: f64::NEG_INFINITY,
                         block: None,
+                        room_mps2: None,
+                        room_at_s: f64::NEG_INFINITY,
                     });
                 }
             }
@@ -1334,6 +1353,21 @@ fn run_loop(
                 stop_m,
                 tls,
             }));
+        }
+        // lane-change states towards the left and the right: the
+        // controlled cars' every step, the other vehicles' every second
+        // (a blocked change lasts seconds)
+        let mut lc_q: Vec<(usize, usize)> = Vec::new();
+        for (i, v) in live.iter().enumerate() {
+            if !opts.lane_change_room || (!sample_leaders && !ctl_ix.contains_key(v)) {
+                continue;
+            }
+            lc_q.push((i, b.len()));
+            for dir in [1, -1] {
+                let mut w = Writer::default();
+                w.typed_i32(dir);
+                b.get(id::GET_VEHICLE, id::CMD_CHANGELANE, v, Some(&w));
+            }
         }
         let a = ctx.run(&b)?;
         let e = |x| traci_err(t, x);
@@ -1479,6 +1513,76 @@ fn run_loop(
                 car.trace.missing_steps += 1;
             }
         }
+        // strategic lane changes SUMO's lane-change model wants and cannot
+        // make: the controlled cars involved make room (lanes)
+        for &(i, j) in &lc_q {
+            let v = &live[i];
+            let mut found = None;
+            for (k, left) in [(0, true), (1, false)] {
+                let (model, _) = decode_lane_change_state(&mut a.value(j + k)).map_err(e)?;
+                if let Some(bc) = blocked_strategic(left, model) {
+                    found = Some(bc);
+                    break;
+                }
+            }
+            match found {
+                Some(bc) => {
+                    lc_blocked.insert(v.clone(), bc);
+                }
+                None => {
+                    lc_blocked.remove(v);
+                }
+            }
+        }
+        lc_blocked.retain(|v, _| live_set.contains(v));
+        for car in cars.iter_mut() {
+            car.room_mps2 = None;
+        }
+        if opts.lane_change_room && !lc_blocked.is_empty() {
+            let mut nb = Batch::new();
+            let mut asks: Vec<(&String, bool)> = Vec::new();
+            for (v, bc) in &lc_blocked {
+                let own = ctl_ix.contains_key(v);
+                for leaders in [true, false] {
+                    // a blocking leader matters to a controlled car only;
+                    // a blocking follower, when it is a controlled car
+                    let wanted = if leaders {
+                        bc.by_leader && own
+                    } else {
+                        bc.by_follower
+                    };
+                    if !wanted {
+                        continue;
+                    }
+                    let mut w = Writer::default();
+                    w.typed_u8(bc.neighbor_mode(leaders));
+                    nb.get(id::GET_VEHICLE, id::VAR_NEIGHBORS, v, Some(&w));
+                    asks.push((v, leaders));
+                }
+            }
+            let na = ctx.run(&nb)?;
+            for (q, (v, leaders)) in asks.iter().enumerate() {
+                for (nid, dist) in decode_neighbors(&mut na.value(q)).map_err(e)? {
+                    // the car behind on the target lane drops back: the
+                    // one that wants to change behind its blocking leader,
+                    // a controlled blocking follower behind the one that
+                    // wants to change
+                    let (behind, ahead) = if *leaders {
+                        (v.as_str(), nid.as_str())
+                    } else {
+                        (nid.as_str(), v.as_str())
+                    };
+                    let Some(&ci) = ctl_ix.get(behind) else {
+                        continue;
+                    };
+                    let car = &mut cars[ci];
+                    let v_ahead = obs_speed.get(ahead).copied().unwrap_or(0.0);
+                    let a_room =
+                        room_accel(dist + car.min_gap_m, car.x.v_mps, v_ahead, car.min_gap_m);
+                    car.room_mps2 = Some(car.room_mps2.map_or(a_room, |x| x.min(a_room)));
+                }
+            }
+        }
         // an occupied junction ahead holds the car at its stop line: the
         // conflicts SUMO reports for the cars with occupants (a vehicle it
         // does not list, waiting at an internal stop point, still counts)
@@ -1513,16 +1617,12 @@ fn run_loop(
         }
         for (q, (ci, stop_m, tls, on)) in occupants.iter().enumerate() {
             queried[*ci] = true;
-            let leader = cars[*ci]
-                .obs
-                .as_ref()
-                .and_then(|o| o.leader.as_ref())
-                .map(|(l, _)| l.clone());
+            // a leader on these lanes counts too: it is on another link's
+            // lane that merges into the car's path or crosses it, and the
+            // gap SUMO reports to it is along the merge, not where the
+            // lanes' shapes first meet
             let mut occ: Vec<Occupant<'_>> = Vec::with_capacity(on.len());
             for (v, lane) in on {
-                if Some(v) == leader.as_ref() {
-                    continue;
-                }
                 let length_m = res.vehicles.get(v).map_or(5.0, |tr| tr.length_m);
                 let leave_m =
                     ctx.leave_junction_m(tls, lane, lane_pos.get(v).copied().unwrap_or(0.0))?
@@ -1662,15 +1762,28 @@ fn run_loop(
                 // a lead SUMO held since its plan was made (this step
                 // included) does not drive that plan (a car held in a
                 // junction re-plans to go every update, and stands)
+                // (nor does one that made room for a lane change since)
                 let held_since_plan = lead.held_at_s >= t - ui - 1e-9;
-                if lead.in_safety || held_since_plan {
+                let room_since_plan = lead.room_at_s >= t - ui - 1e-9;
+                if lead.in_safety || held_since_plan || room_since_plan {
                     continue;
                 }
                 let rear = car.x.d_m + dist + car.min_gap_m;
-                m.insert(
-                    car.id.clone(),
-                    shared_plan_prediction(plant, &lead.x, plan, lo.slope_rad, rear, n, dt),
-                );
+                let mut p = shared_plan_prediction(plant, &lead.x, plan, lo.slope_rad, rear, n, dt);
+                // a stop line ahead of the lead that is not green now and
+                // whose green is only predicted: SUMO stops the lead there
+                // if the prediction was early, so the car behind plans as
+                // if it stops (predict::stopped_at)
+                if let Some(nt) = lo.tls.first() {
+                    let exact = tls_now
+                        .get(&nt.tls_id)
+                        .is_some_and(|tn| is_fixed_time(&tn.logic));
+                    if nt.distance_m >= 0.0 && link_state(nt.state) != SignalState::Green && !exact
+                    {
+                        predict::stopped_at(&mut p, rear + nt.distance_m);
+                    }
+                }
+                m.insert(car.id.clone(), p);
             }
             m
         } else {
@@ -1937,7 +2050,21 @@ fn run_loop(
             } else {
                 (source, u)
             };
-            if source == PlanSource::CarFollowing {
+            // a blocked strategic lane change: the car drops back, a cap on
+            // what it planned (lanes::room_accel)
+            let mut room = false;
+            if let (Some(a_room), false) = (car.room_mps2, clearing) {
+                let v0 = car.x.v_mps;
+                let planned = plant.step(&car.x, &u, o.slope_rad, dt).next.v_mps;
+                if a_room < (planned - v0) / dt - 1e-9 {
+                    let force = plant.vehicle.required_force_n(v0, a_room, o.slope_rad);
+                    u = plant.drivetrain.rule_split(v0, force).into();
+                    room = true;
+                    car.room_at_s = t;
+                    car.trace.lane_change_room_steps += 1;
+                }
+            }
+            if source == PlanSource::CarFollowing || room {
                 // a fixed-time light's switch to green is exact; any other
                 // (actuated, a junction hold) only predicted
                 let exact = |sig: &Signal| {

@@ -124,6 +124,13 @@ SCENARIOS = {
     "leftfoe.rou.xml": """  <flow id="turning" type="side" route="left1" begin="0" end="60" vehsPerHour="900" departSpeed="max"/>
   <vehicle id="ego" type="side" route="side1" depart="8" departSpeed="max"/>
 """,
+    # Two cars side by side on W_J1, each needing the other's lane at J1:
+    # `a` in the left lane turns right (lane 0 only), `b` in the right lane
+    # turns left (lane 1 only).
+    "swap.rou.xml": """  <route id="leftN1" edges="W_J1 J1_N1"/>
+  <vehicle id="a" type="car" route="right1" depart="2" departLane="1" departPos="10" departSpeed="13"/>
+  <vehicle id="b" type="car" route="leftN1" depart="2" departLane="0" departPos="5" departSpeed="13"/>
+""",
     # Mixed traffic for the CLI and the penetration tests.
     "traffic.rou.xml": """  <flow id="main" type="car" route="through" begin="0" end="240" vehsPerHour="600" departLane="best" departSpeed="max"/>
   <flow id="turners" type="car" route="right1" begin="0" end="240" vehsPerHour="120" departLane="best" departSpeed="max"/>

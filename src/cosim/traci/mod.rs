@@ -105,6 +105,14 @@ pub mod id {
     pub const VAR_SPEEDSETMODE: u8 = 0xb3;
     /// Speed allowed on the current lane for this vehicle, m/s.
     pub const VAR_ALLOWED_SPEED: u8 = 0xb7;
+    /// Lane-change state towards a direction (vehicle get with an integer
+    /// parameter: +1 left, −1 right): the lane-change model's wish and
+    /// what blocks it (bit set), before and after TraCI's requests.
+    pub const CMD_CHANGELANE: u8 = 0x13;
+    /// The neighbours on an adjacent lane (vehicle get with a ubyte mode:
+    /// bit 0 right (else left), bit 1 leaders (else followers), bit 2 only
+    /// those blocking a lane change).
+    pub const VAR_NEIGHBORS: u8 = 0xbf;
 
     /// Red-yellow-green state string.
     pub const TL_RED_YELLOW_GREEN_STATE: u8 = 0x20;
@@ -646,6 +654,33 @@ pub fn decode_leader(r: &mut Reader<'_>) -> Result<Option<(String, f64)>, TraciE
     let id = r.typed_string()?;
     let d = r.typed_f64()?;
     Ok((!id.is_empty()).then_some((id, d)))
+}
+
+/// Decode a `CMD_CHANGELANE` value: the lane-change model's state and the
+/// state after TraCI's requests (bit sets, SUMO's `LCA_*`).
+pub fn decode_lane_change_state(r: &mut Reader<'_>) -> Result<(i32, i32), TraciError> {
+    let n = r.compound()?;
+    if n != 2 {
+        return Err(TraciError::Protocol(format!(
+            "lane-change state compound of {n} items"
+        )));
+    }
+    Ok((r.typed_i32()?, r.typed_i32()?))
+}
+
+/// Decode a `VAR_NEIGHBORS` value: (vehicle, distance m) pairs. The
+/// distance is, for a leader, from the ego's front plus its minimum gap to
+/// the leader's rear; for a follower, from the follower's front plus its
+/// minimum gap to the ego's rear (negative when they overlap).
+pub fn decode_neighbors(r: &mut Reader<'_>) -> Result<Vec<(String, f64)>, TraciError> {
+    let n = r.compound()?;
+    let mut out = Vec::with_capacity(n.min(16));
+    for _ in 0..n {
+        let id = r.string()?;
+        let d = r.f64()?;
+        out.push((id, d));
+    }
+    Ok(out)
 }
 
 /// Decode a `VAR_NEXT_TLS` value.

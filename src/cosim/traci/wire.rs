@@ -65,6 +65,10 @@ impl Writer {
         self.buf.extend_from_slice(s.as_bytes());
         self
     }
+    /// Typed unsigned byte.
+    pub fn typed_u8(&mut self, v: u8) -> &mut Self {
+        self.u8(tag::UBYTE).u8(v)
+    }
     /// Typed integer.
     pub fn typed_i32(&mut self, v: i32) -> &mut Self {
         self.u8(tag::INTEGER).i32(v)

@@ -97,6 +97,13 @@ pub struct CosimArgs {
     /// yield on a permissive green: docs/COSIM.md, "Safety at junctions").
     #[arg(long)]
     pub no_yield_zones: bool,
+    /// For comparison only: controlled cars do not drop back for a
+    /// strategic lane change that SUMO's lane-change model finds blocked
+    /// (theirs, or one they block), and two of them side by side that need
+    /// each other's lanes can block each other for good (docs/COSIM.md,
+    /// "Lane changes").
+    #[arg(long)]
+    pub no_lane_change_room: bool,
     /// Every lead is predicted by --predictor, also a controlled one
     /// (default: a controlled car behind another controlled car predicts
     /// it by that car's current plan, shared over V2V).
@@ -197,10 +204,10 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
         r,
         "## Controlled cars (against the same vehicle driven by SUMO, same seed)\n"
     );
-    let _ = writeln!(r, "| id | R_SOC % | replay R_SOC % | replay saving % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | junction holds | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
+    let _ = writeln!(r, "| id | R_SOC % | replay R_SOC % | replay saving % | Wh/km | baseline Wh/km | travel s | baseline s | stops | base stops | collisions | red | junction holds | lane-change room steps | safety | fallbacks | leader changes | lead RMSE m | predict ms | update ms |");
     let _ = writeln!(
         r,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     );
     for c in &s.controlled {
         let (replay, saving) = c.replay.as_ref().map_or(("–".into(), "–".into()), |p| {
@@ -211,9 +218,10 @@ fn report_md(s: &Summary, args: &CosimArgs) -> String {
         });
         let _ = writeln!(
             r,
-            "| {} | {:.1} | {} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.1} |",
+            "| {} | {:.1} | {} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.1} |",
             c.id, c.r_soc_pct, replay, saving, c.wh_per_km, c.baseline_wh_per_km, c.travel_time_s, c.baseline_travel_time_s,
-            c.stops, c.baseline_stops, c.collisions, c.red_crossings, c.junction_holds, c.safety_interventions, c.fallbacks,
+            c.stops, c.baseline_stops, c.collisions, c.red_crossings, c.junction_holds,
+            c.lane_change_room_steps, c.safety_interventions, c.fallbacks,
             c.leader_changes, c.prediction_rmse_m, c.prediction_cost_ms, c.update_mean_ms
         );
     }
@@ -390,6 +398,7 @@ pub fn run_cmd(cfg: &VehicleConfig, args: CosimArgs) -> anyhow::Result<ExitCode>
     base_opts.controlled_type = Some(args.controlled_type.clone());
     base_opts.predictor = args.predictor.kind();
     base_opts.right_of_way = !args.no_yield_zones;
+    base_opts.lane_change_room = !args.no_lane_change_room;
     base_opts.shared_plans = !args.no_shared_plans;
     let study = args.penetration.len() > 1 || args.seeds > 1;
     if !study {
