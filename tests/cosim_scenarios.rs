@@ -797,4 +797,9 @@ fn two_controlled_cars_that_need_each_others_lanes_swap_them() {
         "without the room the two block each other"
     );
     assert_eq!(res2.controlled["b"].lane_change_room_steps, 0);
+    // their plants drove on to the lines; SUMO stopped them there, and a
+    // crossing counts only where SUMO has the car past its line
+    for id in ["a", "b"] {
+        assert_eq!(res2.controlled[id].red_crossings, 0, "{id}");
+    }
 }

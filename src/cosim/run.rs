@@ -445,6 +445,30 @@ struct Controlled {
     room_mps2: Option<f64>,
     /// When the car last made room for a lane change, s (−∞: never).
     room_at_s: f64,
+    /// The stop line the plant's last step crossed (odometer, m) and the
+    /// link's state then: counted once SUMO shows the car past it (SUMO
+    /// may have held it before the line).
+    crossing: Option<(f64, SignalState)>,
+}
+
+impl Controlled {
+    /// Count the crossing of the last step's plant move, if SUMO's position
+    /// (`odo_m`, m; `None`: the car left the network, having crossed) is
+    /// past the stop line.
+    fn confirm_crossing(&mut self, odo_m: Option<f64>) {
+        let Some((line_m, state)) = self.crossing.take() else {
+            return;
+        };
+        // SUMO stops a car that may not pass exactly at the line
+        if odo_m.is_some_and(|d| d <= line_m + 1e-6) {
+            return;
+        }
+        match state {
+            SignalState::Red => self.trace.red_crossings += 1,
+            SignalState::Yellow => self.trace.yellow_crossings += 1,
+            SignalState::Green => {}
+        }
+    }
 }
 
 impl Controlled {
@@ -1263,6 +1287,7 @@ fn run_loop(
                         block: None,
                         room_mps2: None,
                         room_at_s: f64::NEG_INFINITY,
+                        crossing: None,
                     });
                 }
             }
@@ -1489,6 +1514,7 @@ fn run_loop(
                 _ => (odo - car.x.d_m).abs(),
             };
             car.trace.max_sync_error_m = car.trace.max_sync_error_m.max(sync);
+            car.confirm_crossing(Some(odo));
             let tls = decode_tls(&a, j + 1).map_err(e)?;
             let links: Vec<(f64, char)> = tls.iter().map(|nt| (nt.distance_m, nt.state)).collect();
             if opts.right_of_way {
@@ -1508,6 +1534,7 @@ fn run_loop(
         }
         for car in cars.iter_mut() {
             if !ctl_ix.contains_key(car.id.as_str()) {
+                car.confirm_crossing(None);
                 car.obs = None;
                 car.set_speed = None;
                 car.trace.missing_steps += 1;
@@ -2144,11 +2171,7 @@ fn run_loop(
                         .get(&nt.tls_id)
                         .and_then(|tn| state_during_next_step(tn, nt.link_index, t))
                         .unwrap_or(nt.state);
-                    match link_state(c) {
-                        SignalState::Red => car.trace.red_crossings += 1,
-                        SignalState::Yellow => car.trace.yellow_crossings += 1,
-                        SignalState::Green => {}
-                    }
+                    car.crossing = Some((car.x.d_m + nt.distance_m, link_state(c)));
                 }
             }
             car.trace.steps.push(CarStep {
