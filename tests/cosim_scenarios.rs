@@ -803,3 +803,44 @@ fn two_controlled_cars_that_need_each_others_lanes_swap_them() {
         assert_eq!(res2.controlled[id].red_crossings, 0, "{id}");
     }
 }
+
+/// The held-lead rule (docs/COSIM.md, "The loop", 4): two controlled left
+/// turners from N1, 3 s apart, across the oncoming stream
+/// (`leftpair.rou.xml`). SUMO holds `ego` inside J1 for the oncoming cars
+/// while its plan, re-made every update, says go. `ego2` behind it must
+/// not follow that plan: it plans to stop behind a car that stands, so
+/// SUMO never has to hold it at its minimum gap, and it spends less than
+/// SUMO's own driver would. Following the shared plan instead, `ego2`
+/// drives up to the standing `ego` again and again, SUMO holds it there
+/// at 0.5 m for 63 steps, and it spends 2.5 times SUMO's driver's energy.
+#[test]
+fn a_car_behind_a_turner_that_sumo_holds_does_not_follow_its_plan() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(mut o) = options("leftpair.rou.xml", dir.path()) else {
+        return;
+    };
+    let c = car();
+    o.ego = vec!["ego".into(), "ego2".into()];
+    o.until_s = 90.0;
+    let (s, res) = pair(&c, &o);
+    let lead = &res.controlled["ego"];
+    assert!(lead.sumo_yield_steps > 50, "SUMO held the first turner");
+    let ct = &res.controlled["ego2"];
+    let held_close = ct
+        .steps
+        .iter()
+        .filter(|st| st.sumo_yield && st.gap_m < 1.0)
+        .count();
+    assert_eq!(
+        held_close, 0,
+        "SUMO never had to hold ego2 at its minimum gap"
+    );
+    let e2 = s.controlled.iter().find(|x| x.id == "ego2").unwrap();
+    assert!(
+        e2.wh_per_km < e2.baseline_wh_per_km,
+        "ego2 {:.1} Wh/km against SUMO's driver {:.1}",
+        e2.wh_per_km,
+        e2.baseline_wh_per_km
+    );
+    assert_eq!(s.fleet.collisions, 0);
+}

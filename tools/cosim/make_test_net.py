@@ -124,6 +124,13 @@ SCENARIOS = {
     "leftfoe.rou.xml": """  <flow id="turning" type="side" route="left1" begin="0" end="60" vehsPerHour="900" departSpeed="max"/>
   <vehicle id="ego" type="side" route="side1" depart="8" departSpeed="max"/>
 """,
+    # Two controlled left turners from N1, 3 s apart, across the oncoming
+    # stream of left.rou.xml: SUMO holds the first inside J1 while its
+    # plan says go; the second must not follow that plan.
+    "leftpair.rou.xml": """  <flow id="oncoming" type="side" route="side1" begin="0" end="60" vehsPerHour="1800" departSpeed="max"/>
+  <vehicle id="ego" type="side" route="left1" depart="8" departSpeed="max"/>
+  <vehicle id="ego2" type="side" route="left1" depart="11" departSpeed="max"/>
+""",
     # Two cars side by side on W_J1, each needing the other's lane at J1:
     # `a` in the left lane turns right (lane 0 only), `b` in the right lane
     # turns left (lane 1 only).
