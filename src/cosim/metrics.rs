@@ -578,8 +578,8 @@ pub fn summarize(
             yield_zone_steps: ct.yield_zone_steps,
             junction_clear_steps: ct.junction_clear_steps,
             junction_holds: ct.junction_holds,
-            lane_change_room_steps: ct.lane_change_room_steps,
             junction_hold_steps: ct.junction_hold_steps,
+            lane_change_room_steps: ct.lane_change_room_steps,
             replay: None,
         });
     }

@@ -260,6 +260,7 @@ pub fn nearer_of(lead: &Prediction, virtual_lead: &Prediction) -> Prediction {
 /// not green now and whose switch to green is only predicted (an actuated
 /// light) may be stopped there by SUMO at any moment; the car behind plans
 /// as if it stops.
+///
 /// A limit behind the lead's present rear holds it where it is.
 pub fn stopped_at(pred: &mut Prediction, rear_limit_m: f64) {
     let Some(&r0) = pred.rear_m.first() else {
@@ -297,6 +298,7 @@ pub fn rmse(a: &[f64], b: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenario::SignalInterval;
 
     #[test]
     fn a_lead_stopped_at_its_line_stands_there_from_the_first_step_past_it() {
@@ -317,7 +319,6 @@ mod tests {
         assert_eq!(q.rear_m, vec![10.0; 5]);
         assert_eq!(q.v_mps[1..], [0.0; 4]);
     }
-    use crate::scenario::SignalInterval;
 
     fn lead(v: f64, a: f64) -> LeadNow {
         LeadNow {

@@ -45,6 +45,7 @@ pub struct ReplayRecording {
 impl ReplayRecording {
     /// A recording of `vehicles` into `dir` (`replay-fcd.xml`,
     /// `replay-tls.xml`, `replay-tls.add.xml`).
+    ///
     /// A relative `dir` is made absolute: SUMO resolves a relative `dest`
     /// in an additional file against that file's folder, not the working
     /// directory.

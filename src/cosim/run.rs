@@ -469,9 +469,7 @@ impl Controlled {
             SignalState::Green => {}
         }
     }
-}
 
-impl Controlled {
     /// Take a step's review of the car's hold ([`review_hold`]): the hold,
     /// its counts, and a re-plan when one is due.
     fn apply_hold(&mut self, r: HoldReview) {
@@ -515,6 +513,15 @@ struct LeadObs {
     own_leader: Option<(String, f64)>,
     min_gap_m: f64,
     tls: Vec<NextTls>,
+}
+
+/// Whether the switches of light `tls_id` are exact (a fixed-time
+/// program's); an actuated one's are only predicted, and an unknown light
+/// counts as inexact.
+fn switch_is_exact(tls_now: &HashMap<String, TlsNow>, tls_id: &str) -> bool {
+    tls_now
+        .get(tls_id)
+        .is_some_and(|tn| is_fixed_time(&tn.logic))
 }
 
 /// A traffic light's program and its state now.
@@ -1544,15 +1551,9 @@ fn run_loop(
         // make: the controlled cars involved make room (lanes)
         for &(i, j) in &lc_q {
             let v = &live[i];
-            let mut found = None;
-            for (k, left) in [(0, true), (1, false)] {
-                let (model, _) = decode_lane_change_state(&mut a.value(j + k)).map_err(e)?;
-                if let Some(bc) = blocked_strategic(left, model) {
-                    found = Some(bc);
-                    break;
-                }
-            }
-            match found {
+            let (left, _) = decode_lane_change_state(&mut a.value(j)).map_err(e)?;
+            let (right, _) = decode_lane_change_state(&mut a.value(j + 1)).map_err(e)?;
+            match blocked_strategic(true, left).or_else(|| blocked_strategic(false, right)) {
                 Some(bc) => {
                     lc_blocked.insert(v.clone(), bc);
                 }
@@ -1802,10 +1803,9 @@ fn run_loop(
                 // if the prediction was early, so the car behind plans as
                 // if it stops (predict::stopped_at)
                 if let Some(nt) = lo.tls.first() {
-                    let exact = tls_now
-                        .get(&nt.tls_id)
-                        .is_some_and(|tn| is_fixed_time(&tn.logic));
-                    if nt.distance_m >= 0.0 && link_state(nt.state) != SignalState::Green && !exact
+                    if nt.distance_m >= 0.0
+                        && link_state(nt.state) != SignalState::Green
+                        && !switch_is_exact(&tls_now, &nt.tls_id)
                     {
                         predict::stopped_at(&mut p, rear + nt.distance_m);
                     }
@@ -2097,8 +2097,7 @@ fn run_loop(
                 let exact = |sig: &Signal| {
                     sig.id
                         .rsplit_once(':')
-                        .and_then(|(tls, _)| tls_now.get(tls))
-                        .is_some_and(|tn| is_fixed_time(&tn.logic))
+                        .is_some_and(|(tls, _)| switch_is_exact(&tls_now, tls))
                 };
                 if let Some(a) = red_light_decel(
                     &car.sc.signals,
