@@ -811,8 +811,9 @@ fn two_controlled_cars_that_need_each_others_lanes_swap_them() {
 /// not follow that plan: it plans to stop behind a car that stands, so
 /// SUMO never has to hold it at its minimum gap, and it spends less than
 /// SUMO's own driver would. Following the shared plan instead, `ego2`
-/// drives up to the standing `ego` again and again, SUMO holds it there
-/// at 0.5 m for 63 steps, and it spends 2.5 times SUMO's driver's energy.
+/// drives up to the standing `ego` again and again and SUMO holds it
+/// there at its minimum gap, so both assertions fail (the figures of that
+/// comparison are in docs/COSIM.md).
 #[test]
 fn a_car_behind_a_turner_that_sumo_holds_does_not_follow_its_plan() {
     let dir = tempfile::tempdir().unwrap();
